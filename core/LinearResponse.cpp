@@ -1,0 +1,143 @@
+#include "LinearResponse.hpp"
+#include <cmath>
+#include <limits>
+
+namespace jamscope {
+
+template <class Real>
+AffineDerivatives<Real> affineDerivatives(const std::vector<Contact<Real>>& contacts,
+                                          const StrainRates<Real>& rates, Real alpha, int n) {
+    const PowerLawRepulsion<Real> v(alpha);
+    AffineDerivatives<Real> a;
+    a.xi.setZero(2 * n);
+    for (const auto& c : contacts) {
+        const PairTerms<Real> t = v.evaluate(c.r, c.sigma);
+        const Vec2<Real> nhat = c.d / c.r;
+        const Vec2<Real> g = t.ur * nhat;
+        const Mat2<Real> K = contactStiffness(c, t);
+        const Vec2<Real> d1 = rates.M1 * c.d, d2 = rates.M2 * c.d;
+        const Real s1 = (rates.sigma1[c.pair.i] + rates.sigma1[c.pair.j]) / Real(2);
+        const Real s2 = (rates.sigma2[c.pair.i] + rates.sigma2[c.pair.j]) / Real(2);
+        a.first += g.dot(d1) + t.us * s1;
+        a.second += d1.dot(K * d1) + g.dot(d2) + Real(2) * t.urs * nhat.dot(d1) * s1 +
+                    t.uss * s1 * s1 + t.us * s2;
+        // d/dd of dU/dq; d = r_j - r_i + image, so it enters j with + and i with -.
+        const Vec2<Real> x = K * d1 + rates.M1.transpose() * g + t.urs * s1 * nhat;
+        a.xi.template segment<2>(2 * c.pair.j) += x;
+        a.xi.template segment<2>(2 * c.pair.i) -= x;
+    }
+    return a;
+}
+
+template <class Real>
+struct LinearResponse<Real>::Solver {
+    Eigen::SimplicialLDLT<SparseMatrix<Real>> ldlt;
+};
+
+template <class Real>
+LinearResponse<Real>::~LinearResponse() = default;
+template <class Real>
+LinearResponse<Real>::LinearResponse(LinearResponse&&) noexcept = default;
+
+template <class Real>
+LinearResponse<Real>::LinearResponse(const Packing<Real>& p, const ContactNetwork<Real>& network)
+    : packing_(p), network_(network), solver_(std::make_unique<Solver>()) {
+    const int n = p.size();
+    // Backbone coordinates: non-rattlers, less the first one (held to remove translations).
+    std::vector<int> index(2 * n, -1);
+    bool held = false;
+    for (int i = 0; i < n; ++i) {
+        if (network.isRattler(i))
+            continue;
+        if (!held) {
+            held = true;
+            continue;
+        }
+        for (int a = 0; a < 2; ++a) {
+            index[2 * i + a] = static_cast<int>(dof_.size());
+            dof_.push_back(2 * i + a);
+        }
+    }
+    if (dof_.empty()) {
+        stable_ = network.nonRattlerCount() == 0; // no backbone: nothing to relax
+        return;
+    }
+    const SparseMatrix<Real> full = hessianOf(network.backbone(), p.alpha, n);
+    std::vector<Eigen::Triplet<Real>> t;
+    for (int col = 0; col < full.outerSize(); ++col)
+        for (typename SparseMatrix<Real>::InnerIterator it(full, col); it; ++it) {
+            const int r = index[it.row()], c = index[it.col()];
+            if (r >= 0 && c >= 0)
+                t.emplace_back(r, c, it.value());
+        }
+    const int m = static_cast<int>(dof_.size());
+    SparseMatrix<Real> h(m, m);
+    h.setFromTriplets(t.begin(), t.end());
+    solver_->ldlt.compute(h);
+    if (solver_->ldlt.info() != Eigen::Success)
+        return;
+    // A stable minimum has a positive definite backbone Hessian: every pivot of D is positive. A
+    // pivot at rounding level means a floppy mode (unjammed or a mechanism).
+    const auto& D = solver_->ldlt.vectorD();
+    const Real largest = D.cwiseAbs().maxCoeff();
+    const Real floor = largest * Real(m) * std::numeric_limits<Real>::epsilon() * Real(16);
+    stable_ = D.minCoeff() > floor;
+}
+
+template <class Real>
+Vector<Real> LinearResponse<Real>::solve(const Vector<Real>& b) const {
+    const int n = packing_.size();
+    Vector<Real> x = Vector<Real>::Zero(2 * n);
+    if (dof_.empty())
+        return x;
+    if (!stable_) {
+        x.setConstant(std::numeric_limits<Real>::quiet_NaN());
+        return x;
+    }
+    Vector<Real> rhs(dof_.size());
+    for (std::size_t k = 0; k < dof_.size(); ++k)
+        rhs[k] = b[dof_[k]];
+    const Vector<Real> y = solver_->ldlt.solve(rhs);
+    for (std::size_t k = 0; k < dof_.size(); ++k)
+        x[dof_[k]] = y[k];
+    // Remove the mean translation of the backbone (the held disk fixed it arbitrarily).
+    Vec2<Real> mean = Vec2<Real>::Zero();
+    for (int i = 0; i < n; ++i)
+        if (!network_.isRattler(i))
+            mean += x.template segment<2>(2 * i);
+    mean /= Real(network_.nonRattlerCount());
+    for (int i = 0; i < n; ++i)
+        if (!network_.isRattler(i))
+            x.template segment<2>(2 * i) -= mean;
+    return x;
+}
+
+template <class Real>
+StrainResponse<Real> LinearResponse<Real>::respond(Strain s) const {
+    return respond(strainRates(packing_, s));
+}
+
+template <class Real>
+StrainResponse<Real> LinearResponse<Real>::respond(const StrainRates<Real>& rates) const {
+    const int n = packing_.size();
+    StrainResponse<Real> out;
+    out.first = affineDerivatives(network_.contacts(), rates, packing_.alpha, n).first;
+    const AffineDerivatives<Real> a =
+        affineDerivatives(network_.backbone(), rates, packing_.alpha, n);
+    out.affine = a.second;
+    const Vector<Real> x = solve(a.xi);
+    // Xi has no component along a translation, so Xi.x does not depend on the removed mean.
+    out.total = a.second - a.xi.dot(x);
+    out.motion = -x;
+    return out;
+}
+
+template AffineDerivatives<double> affineDerivatives(const std::vector<Contact<double>>&,
+                                                     const StrainRates<double>&, double, int);
+template AffineDerivatives<long double>
+affineDerivatives(const std::vector<Contact<long double>>&, const StrainRates<long double>&,
+                  long double, int);
+template class LinearResponse<double>;
+template class LinearResponse<long double>;
+
+} // namespace jamscope
