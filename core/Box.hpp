@@ -1,8 +1,8 @@
 #pragma once
 // The periodic simulation cell: a rectangle Lx x Ly under Lees-Edwards simple shear strain gamma,
-// i.e. the paper's map x -> x + gamma (Lx/Ly) y (Sec. II A). Equivalently a triclinic cell with edge
-// vectors a1 = (Lx, 0) and a2 = (gamma Lx, Ly); the image of a point across the top boundary is
-// shifted by gamma Lx. Image offsets (n1, n2) always refer to this (a1, a2) basis.
+// i.e. the paper's map x -> x + gamma (Lx/Ly) y (Sec. II A). Equivalently a triclinic cell with
+// edge vectors a1 = (Lx, 0) and a2 = (gamma Lx, Ly); the image of a point across the top boundary
+// is shifted by gamma Lx. Image offsets (n1, n2) always refer to this (a1, a2) basis.
 #include "Real.hpp"
 
 namespace jamscope {

@@ -1,6 +1,6 @@
 #pragma once
-// A contact: a pair image with r < sigma_ij (DESIGN.md section 1). d points from disk i to the image
-// of disk j: d = r_j - r_i + n1 a1 + n2 a2.
+// A contact: a pair image with r < sigma_ij (DESIGN.md section 1). d points from disk i to the
+// image of disk j: d = r_j - r_i + n1 a1 + n2 a2.
 #include "NeighborList.hpp"
 #include "Packing.hpp"
 #include "PowerLawRepulsion.hpp"

@@ -4,8 +4,8 @@
 // two dimensions with periodic boundaries, z = 2 N_c / N'.
 //
 // Rattler rule (DESIGN.md section 1): disks with fewer than d + 1 = 3 contacts are removed, and
-// their contacts with them, repeatedly until none is left. A pair touching through two images counts
-// as two contacts.
+// their contacts with them, repeatedly until none is left. A pair touching through two images
+// counts as two contacts.
 #include "Contact.hpp"
 #include <string>
 #include <vector>

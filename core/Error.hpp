@@ -17,4 +17,10 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+/// The caller asked a long computation to stop.
+class Cancelled : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
 } // namespace jamscope

@@ -23,8 +23,9 @@ Packing<Real> hexagonalCrystal(const CrystalSpec& spec) {
     if (spec.nx < 1 || spec.ny < 2 || spec.ny % 2 != 0)
         throw BadInput("crystal: need nx >= 1 and an even ny >= 2 (got nx = " +
                        std::to_string(spec.nx) + ", ny = " + std::to_string(spec.ny) + ")");
-    if (!(spec.phi > 0 && spec.phi < 1))
-        throw BadInput("crystal: phi must be in (0, 1)");
+    // Soft disks may overlap: phi >= 1 is physical (only nearest neighbours touch up to 3 phi_x).
+    if (!(std::isfinite(spec.phi) && spec.phi > 0 && spec.phi < 2.5))
+        throw BadInput("crystal: phi must be in (0, 2.5)");
     const Real pi = Real(3.141592653589793238462643383279502884L);
     const Real phiX = pi / (Real(2) * std::sqrt(Real(3)));
     const Real a = std::sqrt(phiX / Real(spec.phi));

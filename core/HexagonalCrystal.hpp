@@ -1,8 +1,8 @@
 #pragma once
 // The defect-free hexagonal crystal of the paper's Sec. III F: nx x ny monodisperse disks (ny even)
 // in a box of aspect Ly/Lx = (ny/nx) sqrt(3)/2, lattice spacing a = sqrt(phi_x/phi) <sigma> with
-// phi_x = pi/(2 sqrt 3). eta = 0, and delta_i drawn from U[-1/2, 1/2] (shifted to sum zero) with the
-// seed, so that polydispersity strain can grow eta from 0.
+// phi_x = pi/(2 sqrt 3). eta = 0, and delta_i drawn from U[-1/2, 1/2] (shifted to sum zero) with
+// the seed, so that polydispersity strain can grow eta from 0.
 #include "Packing.hpp"
 
 namespace jamscope {

@@ -1,5 +1,6 @@
 #include "Interaction.hpp"
 #include <cmath>
+#include <limits>
 
 namespace jamscope {
 
@@ -73,13 +74,29 @@ Real forceBalance(const Vector<Real>& f) {
     return s;
 }
 
+template <class Real>
+Real virialPressure(const std::vector<Contact<Real>>& contacts, Real alpha, Real area) {
+    Real sum = 0;
+    for (const auto& c : contacts)
+        sum += std::pow(c.overlap(), alpha - Real(1)) * c.r / c.sigma;
+    return sum / (Real(2) * area);
+}
+
+template <class Real>
+double forceBalanceFloor(const Packing<Real>& p) {
+    const double L = std::sqrt(static_cast<double>(p.box.area()));
+    return p.size() * L * static_cast<double>(std::numeric_limits<Real>::epsilon()) / 2;
+}
+
 #define JAMSCOPE_INSTANTIATE(R)                                                                    \
     template std::vector<Contact<R>> contactsAmong(const Packing<R>&,                              \
                                                    const std::vector<PairImage>&);                 \
     template R energyOf(const std::vector<Contact<R>>&, R);                                        \
     template R forcesOf(const std::vector<Contact<R>>&, R, int, Vector<R>&);                       \
     template SparseMatrix<R> hessianOf(const std::vector<Contact<R>>&, R, int);                    \
-    template R forceBalance(const Vector<R>&);
+    template R forceBalance(const Vector<R>&);                                                     \
+    template double forceBalanceFloor(const Packing<R>&);                                          \
+    template R virialPressure(const std::vector<Contact<R>>&, R, R);
 JAMSCOPE_INSTANTIATE(double)
 JAMSCOPE_INSTANTIATE(long double)
 

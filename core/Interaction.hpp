@@ -23,6 +23,14 @@ SparseMatrix<Real> hessianOf(const std::vector<Contact<Real>>& contacts, Real al
 template <class Real>
 Real forceBalance(const Vector<Real>& f);
 
+/// p = -dU/dA = (1/2A) sum (1 - r/sigma)^(alpha-1) r/sigma (paper Sec. II E, any alpha).
+template <class Real>
+Real virialPressure(const std::vector<Contact<Real>>& contacts, Real alpha, Real area);
+
+/// N L eps / 2: where rounding of absolute positions floors sum_i |f_i| (DESIGN.md section 2).
+template <class Real>
+double forceBalanceFloor(const Packing<Real>& p);
+
 template <class Real>
 class Interaction {
 public:

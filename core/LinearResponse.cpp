@@ -1,4 +1,5 @@
 #include "LinearResponse.hpp"
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
 
@@ -30,7 +31,26 @@ AffineDerivatives<Real> affineDerivatives(const std::vector<Contact<Real>>& cont
 }
 
 template <class Real>
+Real mixedAffineSecond(const std::vector<Contact<Real>>& contacts, const StrainRates<Real>& a,
+                       const StrainRates<Real>& b, Real alpha) {
+    const PowerLawRepulsion<Real> v(alpha);
+    Real sum = 0;
+    for (const auto& c : contacts) {
+        const PairTerms<Real> t = v.evaluate(c.r, c.sigma);
+        const Vec2<Real> nhat = c.d / c.r;
+        const Mat2<Real> K = contactStiffness(c, t);
+        const Vec2<Real> da = a.M1 * c.d, db = b.M1 * c.d, dab = a.M1 * (b.M1 * c.d);
+        const Real sa = (a.sigma1[c.pair.i] + a.sigma1[c.pair.j]) / Real(2);
+        const Real sb = (b.sigma1[c.pair.i] + b.sigma1[c.pair.j]) / Real(2);
+        sum += da.dot(K * db) + t.ur * nhat.dot(dab) +
+               t.urs * (nhat.dot(da) * sb + nhat.dot(db) * sa) + t.uss * sa * sb;
+    }
+    return sum;
+}
+
+template <class Real>
 struct LinearResponse<Real>::Solver {
+    SparseMatrix<Real> matrix;
     Eigen::SimplicialLDLT<SparseMatrix<Real>> ldlt;
 };
 
@@ -40,8 +60,9 @@ template <class Real>
 LinearResponse<Real>::LinearResponse(LinearResponse&&) noexcept = default;
 
 template <class Real>
-LinearResponse<Real>::LinearResponse(const Packing<Real>& p, const ContactNetwork<Real>& network)
-    : packing_(p), network_(network), solver_(std::make_unique<Solver>()) {
+LinearResponse<Real>::LinearResponse(const Packing<Real>& p, const ContactNetwork<Real>& network,
+                                     Ensemble ensemble)
+    : packing_(p), network_(network), ensemble_(ensemble), solver_(std::make_unique<Solver>()) {
     const int n = p.size();
     // Backbone coordinates: non-rattlers, less the first one (held to remove translations).
     std::vector<int> index(2 * n, -1);
@@ -70,9 +91,21 @@ LinearResponse<Real>::LinearResponse(const Packing<Real>& p, const ContactNetwor
             if (r >= 0 && c >= 0)
                 t.emplace_back(r, c, it.value());
         }
-    const int m = static_cast<int>(dof_.size());
+    int m = static_cast<int>(dof_.size());
+    if (ensemble == Ensemble::FixedPressure) {
+        // The box row: Xi_A = d2U/dr dA and d2U/dA2, both over the backbone.
+        const AffineDerivatives<Real> box =
+            affineDerivatives(network.backbone(), strainRates(p, Strain::Compression), p.alpha, n);
+        boxRow_ = m++;
+        for (int k = 0; k < boxRow_; ++k) {
+            t.emplace_back(k, boxRow_, box.xi[dof_[k]]);
+            t.emplace_back(boxRow_, k, box.xi[dof_[k]]);
+        }
+        t.emplace_back(boxRow_, boxRow_, box.second);
+    }
     SparseMatrix<Real> h(m, m);
     h.setFromTriplets(t.begin(), t.end());
+    solver_->matrix = h;
     solver_->ldlt.compute(h);
     if (solver_->ldlt.info() != Eigen::Success)
         return;
@@ -85,21 +118,30 @@ LinearResponse<Real>::LinearResponse(const Packing<Real>& p, const ContactNetwor
 }
 
 template <class Real>
-Vector<Real> LinearResponse<Real>::solve(const Vector<Real>& b) const {
+Vector<Real> LinearResponse<Real>::solve(const Vector<Real>& b, Real bBox, Real* xBox) const {
     const int n = packing_.size();
     Vector<Real> x = Vector<Real>::Zero(2 * n);
+    if (xBox)
+        *xBox = 0;
     if (dof_.empty())
         return x;
     if (!stable_) {
         x.setConstant(std::numeric_limits<Real>::quiet_NaN());
+        if (xBox)
+            *xBox = std::numeric_limits<Real>::quiet_NaN();
         return x;
     }
-    Vector<Real> rhs(dof_.size());
+    const int m = static_cast<int>(dof_.size()) + (boxRow_ >= 0 ? 1 : 0);
+    Vector<Real> rhs(m);
     for (std::size_t k = 0; k < dof_.size(); ++k)
         rhs[k] = b[dof_[k]];
+    if (boxRow_ >= 0)
+        rhs[boxRow_] = bBox;
     const Vector<Real> y = solver_->ldlt.solve(rhs);
     for (std::size_t k = 0; k < dof_.size(); ++k)
         x[dof_[k]] = y[k];
+    if (xBox && boxRow_ >= 0)
+        *xBox = y[boxRow_];
     // Remove the mean translation of the backbone (the held disk fixed it arbitrarily).
     Vec2<Real> mean = Vec2<Real>::Zero();
     for (int i = 0; i < n; ++i)
@@ -109,6 +151,25 @@ Vector<Real> LinearResponse<Real>::solve(const Vector<Real>& b) const {
     for (int i = 0; i < n; ++i)
         if (!network_.isRattler(i))
             x.template segment<2>(2 * i) -= mean;
+    return x;
+}
+
+template <class Real>
+Vector<Real> LinearResponse<Real>::softestMode(Real* boxEntry, Real* eigenvalue,
+                                               int maxCoordinates) const {
+    const int m = static_cast<int>(solver_->matrix.rows());
+    if (m == 0 || m > maxCoordinates)
+        return {};
+    using Dense = Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic>;
+    const Eigen::SelfAdjointEigenSolver<Dense> es(Dense(solver_->matrix));
+    const Vector<Real> v = es.eigenvectors().col(0);
+    Vector<Real> x = Vector<Real>::Zero(2 * packing_.size());
+    for (std::size_t k = 0; k < dof_.size(); ++k)
+        x[dof_[k]] = v[k];
+    if (boxEntry)
+        *boxEntry = boxRow_ >= 0 ? v[boxRow_] : Real(0);
+    if (eigenvalue)
+        *eigenvalue = es.eigenvalues()[0];
     return x;
 }
 
@@ -125,18 +186,28 @@ StrainResponse<Real> LinearResponse<Real>::respond(const StrainRates<Real>& rate
     const AffineDerivatives<Real> a =
         affineDerivatives(network_.backbone(), rates, packing_.alpha, n);
     out.affine = a.second;
-    const Vector<Real> x = solve(a.xi);
+    Real mixed = 0, xBox = 0;
+    if (boxRow_ >= 0)
+        mixed = mixedAffineSecond(network_.backbone(), rates,
+                                  strainRates(packing_, Strain::Compression), packing_.alpha);
+    const Vector<Real> x = solve(a.xi, mixed, &xBox);
     // Xi has no component along a translation, so Xi.x does not depend on the removed mean.
-    out.total = a.second - a.xi.dot(x);
+    out.total = a.second - a.xi.dot(x) - mixed * xBox;
     out.motion = -x;
+    out.boxRate = -xBox;
     return out;
 }
 
 template AffineDerivatives<double> affineDerivatives(const std::vector<Contact<double>>&,
                                                      const StrainRates<double>&, double, int);
-template AffineDerivatives<long double>
-affineDerivatives(const std::vector<Contact<long double>>&, const StrainRates<long double>&,
-                  long double, int);
+template AffineDerivatives<long double> affineDerivatives(const std::vector<Contact<long double>>&,
+                                                          const StrainRates<long double>&,
+                                                          long double, int);
+template double mixedAffineSecond(const std::vector<Contact<double>>&, const StrainRates<double>&,
+                                  const StrainRates<double>&, double);
+template long double mixedAffineSecond(const std::vector<Contact<long double>>&,
+                                       const StrainRates<long double>&,
+                                       const StrainRates<long double>&, long double);
 template class LinearResponse<double>;
 template class LinearResponse<long double>;
 

@@ -11,8 +11,14 @@
 // disks. H^+ excludes the two global translations (one disk is held, then the mean translation is
 // removed) and the rattlers. The factorization (Eigen's sparse LDL^T) is done once per state and
 // reused for every strain.
+//
+// At fixed pressure (Ensemble::FixedPressure) the box area A is one more relaxed coordinate of the
+// enthalpy H = U + p_t A: H is extended by the row (Xi_A, d2U/dA2), and the right-hand side by
+// d2U/dA dq, so that d2H/dq2 = d2U/dq2|affine - Xi~^T H~^+ Xi~ is the modulus along the path at
+// fixed pressure (p_t A is linear in A and does not change the curvature).
 #include "ContactNetwork.hpp"
 #include "Interaction.hpp"
+#include "Minimization.hpp"
 #include "Strain.hpp"
 #include <Eigen/SparseCholesky>
 #include <memory>
@@ -21,9 +27,9 @@ namespace jamscope {
 
 template <class Real>
 struct AffineDerivatives {
-    Real first = 0;   ///< dU/dq
-    Real second = 0;  ///< d2U/dq2 with every disk carried affinely
-    Vector<Real> xi;  ///< d2U/dr dq, 2N entries
+    Real first = 0;  ///< dU/dq
+    Real second = 0; ///< d2U/dq2 with every disk carried affinely
+    Vector<Real> xi; ///< d2U/dr dq, 2N entries
 };
 
 /// Affine derivatives summed over the given contacts.
@@ -31,12 +37,19 @@ template <class Real>
 AffineDerivatives<Real> affineDerivatives(const std::vector<Contact<Real>>& contacts,
                                           const StrainRates<Real>& rates, Real alpha, int n);
 
+/// d2U/dqa dqb with every disk carried affinely by both strains (their maps commute here: the
+/// compression map is a multiple of the identity).
+template <class Real>
+Real mixedAffineSecond(const std::vector<Contact<Real>>& contacts, const StrainRates<Real>& a,
+                       const StrainRates<Real>& b, Real alpha);
+
 template <class Real>
 struct StrainResponse {
-    Real first = 0;       ///< dU/dq over all contacts
-    Real affine = 0;      ///< d2U/dq2, affine part, backbone contacts
-    Real total = 0;       ///< d2U/dq2 along the quasistatic path
-    Vector<Real> motion;  ///< non-affine dr/dq, 2N entries, zero on rattlers
+    Real first = 0;      ///< dU/dq over all contacts
+    Real affine = 0;     ///< d2U/dq2, affine part, backbone contacts
+    Real total = 0;      ///< d2U/dq2 along the quasistatic path
+    Vector<Real> motion; ///< non-affine dr/dq, 2N entries, zero on rattlers
+    Real boxRate = 0;    ///< dA/dq along the path (fixed pressure; 0 at fixed phi)
 };
 
 template <class Real>
@@ -44,7 +57,8 @@ class LinearResponse {
 public:
     /// Keeps copies of the state; p should be a minimum (force balance) for d2U/dq2 to be the
     /// derivative along the quasistatic path.
-    LinearResponse(const Packing<Real>& p, const ContactNetwork<Real>& network);
+    LinearResponse(const Packing<Real>& p, const ContactNetwork<Real>& network,
+                   Ensemble ensemble = Ensemble::FixedPhi);
     ~LinearResponse();
     LinearResponse(LinearResponse&&) noexcept;
 
@@ -54,12 +68,21 @@ public:
     StrainResponse<Real> respond(Strain s) const;
     StrainResponse<Real> respond(const StrainRates<Real>& rates) const;
     /// Solves H x = b on the backbone (b and x have 2N entries; rattler entries are ignored/zero).
-    Vector<Real> solve(const Vector<Real>& b) const;
+    /// At fixed pressure the box row takes bBox and returns its solution in *xBox.
+    Vector<Real> solve(const Vector<Real>& b, Real bBox = 0, Real* xBox = nullptr) const;
+    Ensemble ensemble() const { return ensemble_; }
+    /// The eigenvector of the backbone Hessian (with the box row at fixed pressure) with the
+    /// lowest eigenvalue, as 2N disk entries (zero on rattlers) and the box-area entry; empty for
+    /// more than maxCoordinates coordinates (a dense eigen-solve). The direction in which an
+    /// unstable state leaves its saddle.
+    Vector<Real> softestMode(Real* boxEntry, Real* eigenvalue, int maxCoordinates = 4000) const;
 
 private:
     Packing<Real> packing_;
     ContactNetwork<Real> network_;
+    Ensemble ensemble_;
     std::vector<int> dof_; // backbone coordinate -> packing coordinate
+    int boxRow_ = -1;      // index of the box coordinate at fixed pressure
     struct Solver;
     std::unique_ptr<Solver> solver_;
     bool stable_ = false;

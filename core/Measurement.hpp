@@ -29,7 +29,7 @@ struct Measurement {
     Jamming jamming = Jamming::Unjammed;
     Real forceBalance = 0;
     bool stable = false; ///< backbone Hessian positive definite (moduli are defined)
-    std::string network;  ///< contact-network identity
+    std::string network; ///< contact-network identity
 };
 
 template <class Real>

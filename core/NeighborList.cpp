@@ -53,13 +53,18 @@ Wrapped<Real> wrap(const Packing<Real>& p, const ReducedCell<Real>& c) {
         const Real f1 = std::floor(s.x()), f2 = std::floor(s.y());
         s.x() -= f1;
         s.y() -= f2;
-        // Rounding can put a coordinate exactly at 1.
-        if (s.x() >= Real(1))
+        int k1 = static_cast<int>(f1), k2 = static_cast<int>(f2);
+        // Rounding can put a coordinate exactly at 1: that is 0 in the next cell over.
+        if (s.x() >= Real(1)) {
             s.x() = 0;
-        if (s.y() >= Real(1))
+            ++k1;
+        }
+        if (s.y() >= Real(1)) {
             s.y() = 0;
+            ++k2;
+        }
         w.s[i] = s;
-        w.shift[i] = {static_cast<int>(f1), static_cast<int>(f2)};
+        w.shift[i] = {k1, k2};
     }
     return w;
 }
@@ -71,8 +76,8 @@ Real cutoff(const Packing<Real>& p, Real range) {
 
 // Adds the pair image if it is within range; m is the image offset between the wrapped positions.
 template <class Real>
-void consider(const Packing<Real>& p, const ReducedCell<Real>& c, const Wrapped<Real>& w, Real range,
-              int i, int j, int m1, int m2, std::vector<PairImage>& out) {
+void consider(const Packing<Real>& p, const ReducedCell<Real>& c, const Wrapped<Real>& w,
+              Real range, int i, int j, int m1, int m2, std::vector<PairImage>& out) {
     const Vec2<Real> ds(w.s[j].x() + Real(m1) - w.s[i].x(), w.s[j].y() + Real(m2) - w.s[i].y());
     const Real reach = p.pairDiameter(i, j) + range;
     if (c.distance2(ds) >= reach * reach)
@@ -125,10 +130,22 @@ void cellList(const Packing<Real>& p, const ReducedCell<Real>& c, const Wrapped<
         for (int db = -1; db <= 1; ++db)
             for (int da = -1; da <= 1; ++da) {
                 int ca = a + da, cb = b + db, m1 = 0, m2 = 0;
-                if (ca < 0) { ca += n1; m1 = -1; }
-                if (ca >= n1) { ca -= n1; m1 = 1; }
-                if (cb < 0) { cb += n2; m2 = -1; }
-                if (cb >= n2) { cb -= n2; m2 = 1; }
+                if (ca < 0) {
+                    ca += n1;
+                    m1 = -1;
+                }
+                if (ca >= n1) {
+                    ca -= n1;
+                    m1 = 1;
+                }
+                if (cb < 0) {
+                    cb += n2;
+                    m2 = -1;
+                }
+                if (cb >= n2) {
+                    cb -= n2;
+                    m2 = 1;
+                }
                 const int cell = ca + n1 * cb;
                 for (int k = start[cell]; k < start[cell + 1]; ++k) {
                     const int j = members[k];
@@ -166,7 +183,8 @@ std::vector<PairImage> findPairs(const Packing<Real>& p, Real range, NeighborMet
 template <class Real>
 bool NeighborList<Real>::valid(const Packing<Real>& p) const {
     if (!built_ || p.box != box_ || p.eta != eta_ || p.meanDiameter != meanDiameter_ ||
-        p.positions.size() != reference_.size())
+        p.positions.size() != reference_.size() || p.delta.size() != delta_.size() ||
+        p.delta != delta_)
         return false;
     Real worst = 0;
     for (int i = 0; i < p.size(); ++i) {
@@ -185,6 +203,7 @@ const std::vector<PairImage>& NeighborList<Real>::update(const Packing<Real>& p)
     box_ = p.box;
     eta_ = p.eta;
     meanDiameter_ = p.meanDiameter;
+    delta_ = p.delta;
     reference_ = p.positions;
     built_ = true;
     ++rebuilds_;

@@ -5,8 +5,8 @@
 //
 // Cell lists on the sheared (Lees-Edwards) cell give O(N) work when the box is at least three cells
 // wide in both directions; smaller boxes fall back to enumerating all images of all pairs. A Verlet
-// skin lets the list be reused while no disk has moved more than skin/2 and the box and diameters are
-// unchanged.
+// skin lets the list be reused while no disk has moved more than skin/2 and the box and diameters
+// are unchanged.
 #include "Packing.hpp"
 #include <vector>
 
@@ -54,7 +54,7 @@ private:
     std::vector<PairImage> pairs_;
     Box<Real> box_;
     Real eta_ = 0, meanDiameter_ = 0;
-    Vector<Real> reference_;
+    Vector<Real> reference_, delta_;
 };
 
 } // namespace jamscope

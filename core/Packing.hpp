@@ -1,7 +1,7 @@
 #pragma once
 // A packing of soft disks in a periodic box (paper Sec. II). Diameters follow DESIGN.md section 1:
-// sigma_i = <sigma> (1 + eta delta_i), with the delta_i fixed per particle and eta the polydispersity
-// (polydispersity strain changes eta with delta fixed).
+// sigma_i = <sigma> (1 + eta delta_i), with the delta_i fixed per particle and eta the
+// polydispersity (polydispersity strain changes eta with delta fixed).
 #include "Box.hpp"
 #include "Real.hpp"
 #include <cstdint>
@@ -14,10 +14,10 @@ struct Packing {
     /// Positions, interleaved (x0, y0, x1, y1, ...). Not wrapped into the cell: contact image
     /// offsets refer to these coordinates, so a network keeps its identity while disks move.
     Vector<Real> positions;
-    Vector<Real> delta;  ///< the fixed delta_i, sum zero for generated packings
-    Real eta = 0;        ///< polydispersity
+    Vector<Real> delta; ///< the fixed delta_i, sum zero for generated packings
+    Real eta = 0;       ///< polydispersity
     Real meanDiameter = 1;
-    Real alpha = 2;      ///< exponent of the pair potential, > 1
+    Real alpha = 2; ///< exponent of the pair potential, > 1
     std::uint64_t seed = 0;
 
     int size() const { return static_cast<int>(delta.size()); }

@@ -1,19 +1,20 @@
 #pragma once
 // The paper's pair potential, Eq. (1): U(r) = (eps/alpha) (1 - r/sigma)^alpha for r < sigma, with
 // eps = 1. All derivatives in r and in the pair diameter sigma up to second order, which the
-// polydispersity strain needs (sigma_ij depends on eta). alpha = 2: linear springs; 5/2: "Hertzian".
+// polydispersity strain needs (sigma_ij depends on eta). alpha = 2: linear springs; 5/2:
+// "Hertzian".
 #include <cmath>
 
 namespace jamscope {
 
 template <class Real>
 struct PairTerms {
-    Real u = 0;          ///< energy
-    Real ur = 0;         ///< dU/dr
-    Real urr = 0;        ///< d2U/dr2
-    Real us = 0;         ///< dU/dsigma
-    Real uss = 0;        ///< d2U/dsigma2
-    Real urs = 0;        ///< d2U/dr dsigma
+    Real u = 0;   ///< energy
+    Real ur = 0;  ///< dU/dr
+    Real urr = 0; ///< d2U/dr2
+    Real us = 0;  ///< dU/dsigma
+    Real uss = 0; ///< d2U/dsigma2
+    Real urs = 0; ///< d2U/dr dsigma
 };
 
 template <class Real>
@@ -28,7 +29,7 @@ public:
         if (!(r < sigma))
             return t;
         using std::pow;
-        const Real x = Real(1) - r / sigma;  // the overlap
+        const Real x = Real(1) - r / sigma; // the overlap
         const Real xa1 = pow(x, alpha_ - Real(1));
         // x^(alpha-2) diverges as x -> 0 for alpha < 2; it is finite for alpha >= 2.
         const Real xa2 = alpha_ == Real(2) ? Real(1) : pow(x, alpha_ - Real(2));

@@ -16,7 +16,9 @@ using Mat2 = Eigen::Matrix<Real, 2, 2>;
 
 enum class Precision { Double, LongDouble };
 
-inline std::string toString(Precision p) { return p == Precision::Double ? "double" : "long"; }
+inline std::string toString(Precision p) {
+    return p == Precision::Double ? "double" : "long";
+}
 
 /// Parses "double" or "long" (also "long-double"); throws BadInput otherwise.
 Precision parsePrecision(const std::string& name);

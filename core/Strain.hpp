@@ -30,8 +30,9 @@ template <class Real>
 StrainRates<Real> strainRates(const Packing<Real>& p, Strain s);
 
 /// Applies a finite strain step dq affinely (no minimization): the exact map whose derivatives
-/// strainRates gives. Shear changes gamma and maps x -> x + dgamma (Lx/Ly) y; compression scales box
-/// and positions; polydispersity changes eta (and, at fixed phi, rescales the box and positions).
+/// strainRates gives. Shear changes gamma and maps x -> x + dgamma (Lx/Ly) y; compression scales
+/// box and positions; polydispersity changes eta (and, at fixed phi, rescales the box and
+/// positions).
 template <class Real>
 void applyAffineStrain(Packing<Real>& p, Strain s, Real dq);
 

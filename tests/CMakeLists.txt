@@ -10,3 +10,4 @@ function(jamscope_add_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(app)

@@ -1,0 +1,10 @@
+add_executable(jamscope-cli
+  main.cpp
+  Arguments.cpp
+  ConvertCommand.cpp
+  GenerateCommand.cpp
+  MeasureCommand.cpp
+  MinimizeCommand.cpp
+  StrainCommand.cpp
+)
+target_link_libraries(jamscope-cli PRIVATE jamscope_core)

@@ -1,0 +1,18 @@
+jamscope_add_test(test_io test_io.cpp)
+# test_io builds malformed HDF5 files by hand.
+target_include_directories(test_io PRIVATE ${HDF5_INCLUDE_DIRS})
+jamscope_add_test(test_minimizer test_minimizer.cpp)
+jamscope_add_test(test_linear_response test_linear_response.cpp)
+jamscope_add_test(test_interaction test_interaction.cpp Fixtures.hpp)
+set_target_properties(test_interaction PROPERTIES AUTOMOC ON)
+jamscope_add_test(test_strain_derivatives test_strain_derivatives.cpp Fixtures.hpp)
+set_target_properties(test_strain_derivatives PROPERTIES AUTOMOC ON)
+jamscope_add_test(test_neighbors test_neighbors.cpp Fixtures.hpp)
+set_target_properties(test_neighbors PROPERTIES AUTOMOC ON)
+jamscope_add_test(test_crystal test_crystal.cpp Fixtures.hpp)
+set_target_properties(test_crystal PROPERTIES AUTOMOC ON)
+jamscope_add_test(test_protocols test_protocols.cpp ProtocolFixtures.hpp)
+jamscope_add_test(test_events test_events.cpp ProtocolFixtures.hpp)
+jamscope_add_test(test_trajectory test_trajectory.cpp)
+# test_trajectory checks the file's structure and builds malformed files with the HDF5 C API.
+target_include_directories(test_trajectory PRIVATE ${HDF5_INCLUDE_DIRS})

@@ -1,0 +1,32 @@
+#include "Arguments.hpp"
+#include "Commands.hpp"
+#include "io/PackingFile.hpp"
+#include <iostream>
+
+namespace jamscope::cli {
+
+int convertCommand(const std::vector<std::string>& args) {
+    Arguments a("convert", args, {"help", "h"});
+    if (a.flag("help") || a.flag("h")) {
+        std::cout << "Usage: jamscope-cli convert IN OUT [--precision double|long]\n\n"
+                     "Converts a packing between H5MD (.h5, .h5md) and extended XYZ (.xyz), by "
+                     "extension.\nEvery value is kept bit for bit in the file's precision unless "
+                     "--precision is given.\n";
+        return Ok;
+    }
+    const auto precisionName = a.text("precision");
+    a.finish();
+    if (a.positional().size() != 2)
+        throw UsageError("convert: give IN and OUT (see --help)");
+    const std::string in = a.positional()[0], out = a.positional()[1];
+    packingFormatOf(out);
+    const Precision precision =
+        precisionName ? parsePrecision(*precisionName) : packingFilePrecision(in);
+    withPrecision(precision, [&](auto zero) {
+        writePacking(out, readPacking<decltype(zero)>(in));
+        return 0;
+    });
+    return Ok;
+}
+
+} // namespace jamscope::cli

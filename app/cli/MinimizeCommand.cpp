@@ -1,0 +1,82 @@
+#include "Arguments.hpp"
+#include "Commands.hpp"
+#include "Error.hpp"
+#include "Minimizer.hpp"
+#include "io/Json.hpp"
+#include "io/PackingFile.hpp"
+#include <iostream>
+
+namespace jamscope::cli {
+
+namespace {
+
+const char* help = R"(Usage: jamscope-cli minimize IN -o OUT [--tol T] [--precision double|long]
+                             [--max-steps K] [--no-newton] [--json]
+
+Minimizes the energy of the configuration in IN at fixed box (FIRE, then a Newton polish with the
+exact sparse Hessian) until sum_i |f_i| < T (default 1e-14), and writes OUT. Reports the FIRE and
+Newton iterations, the time and the force balance reached. Exit code 3 if T was not reached (OUT
+is still written, with the best state; the status says why).
+)";
+
+template <class Real>
+int minimizeFile(Arguments& a, const std::string& in, const std::string& out, bool json) {
+    Packing<Real> p = readPacking<Real>(in);
+    MinimizerSettings s;
+    s.tolerance = a.real("tol", 0, 1).value_or(1e-14);
+    s.maxFireSteps = a.integer("max-steps", 1, 1L << 40).value_or(s.maxFireSteps);
+    s.useNewton = !a.flag("no-newton");
+    s.cancel = Interrupt::flag();
+    a.finish();
+    const MinimizationReport r = minimize(p, s);
+    if (r.status == MinimizationStatus::Cancelled)
+        throw jamscope::Cancelled("minimize: interrupted");
+    writePacking(out, p);
+    JsonObject o;
+    o.text("file", out)
+        .text("precision", toString(precisionOf<Real>()))
+        .text("status", toString(r.status))
+        .number("force_balance", r.forceBalance)
+        .number("tolerance", s.tolerance)
+        .number("floor_estimate", r.floorEstimate)
+        .number("energy", r.energy)
+        .number("fire_steps", r.fireSteps)
+        .number("newton_steps", r.newtonSteps)
+        .number("seconds", r.seconds);
+    if (json)
+        std::cout << o.str() << '\n';
+    else
+        std::cout << "minimize: " << toString(r.status) << ", sum|f| = " << r.forceBalance
+                  << " (tolerance " << s.tolerance << "), " << r.fireSteps << " FIRE + "
+                  << r.newtonSteps << " Newton steps, " << r.seconds << " s, wrote " << out << '\n';
+    if (!r.converged()) {
+        std::cerr << "minimize: warning: stopped with status '" << toString(r.status)
+                  << "' above the tolerance (rounding floor about " << r.floorEstimate << ")\n";
+        return NotConverged;
+    }
+    return Ok;
+}
+
+} // namespace
+
+int minimizeCommand(const std::vector<std::string>& args) {
+    Arguments a("minimize", args, {"json", "no-newton", "help", "h"});
+    if (a.flag("help") || a.flag("h")) {
+        std::cout << help;
+        return Ok;
+    }
+    const auto out = a.text("o");
+    const bool json = a.flag("json");
+    const auto precisionName = a.text("precision");
+    if (a.positional().size() != 1 || !out)
+        throw UsageError("minimize: give one input file and -o OUT (see --help)");
+    const std::string in = a.positional()[0];
+    packingFormatOf(*out);
+    const Precision precision =
+        precisionName ? parsePrecision(*precisionName) : packingFilePrecision(in);
+    Interrupt::install();
+    return withPrecision(
+        precision, [&](auto zero) { return minimizeFile<decltype(zero)>(a, in, *out, json); });
+}
+
+} // namespace jamscope::cli

@@ -1,0 +1,2 @@
+jamscope_add_test(test_cli test_cli.cpp)
+add_dependencies(test_cli jamscope-cli)

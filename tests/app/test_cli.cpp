@@ -1,0 +1,210 @@
+// jamscope-cli end to end: the interface other tools rely on (DESIGN.md section 4). Each bad input
+// gives a clear message on stderr, a non-zero exit code and no output file.
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+namespace {
+
+struct Run {
+    int code = -1;
+    QString out, err;
+};
+
+Run cli(const QStringList& args) {
+    QProcess p;
+    p.start(QStringLiteral(JAMSCOPE_CLI), args);
+    if (!p.waitForFinished(300000))
+        qFatal("jamscope-cli did not finish");
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
+            QString::fromUtf8(p.readAllStandardOutput()),
+            QString::fromUtf8(p.readAllStandardError())};
+}
+
+QJsonObject json(const Run& r) {
+    return QJsonDocument::fromJson(r.out.toUtf8()).object();
+}
+
+void writeText(const QString& path, const QByteArray& text) {
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(text);
+}
+
+} // namespace
+
+class TestCli : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir;
+    QString path(const QString& name) const { return dir.filePath(name); }
+
+private slots:
+    void helpEverywhere_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::newRow("top") << QStringList{"--help"};
+        for (const char* c : {"generate", "measure", "minimize", "convert"})
+            QTest::newRow(c) << QStringList{c, "--help"};
+    }
+    void helpEverywhere() {
+        QFETCH(QStringList, args);
+        const Run r = cli(args);
+        QCOMPARE(r.code, 0);
+        QVERIFY(r.out.contains("Usage"));
+    }
+
+    // The README's first command: the default packing, measured, with every key of DESIGN.md 4.
+    void defaultPackingMeasured() {
+        const QString file = path("default.h5");
+        const Run g = cli({"generate", "-o", file});
+        QVERIFY2(g.code == 0, qPrintable(g.err));
+        const Run m = cli({"measure", file, "--json"});
+        QCOMPARE(m.code, 0);
+        const QJsonObject o = json(m);
+        for (const char* key : {"N",
+                                "phi",
+                                "alpha",
+                                "eta",
+                                "gamma",
+                                "Lx",
+                                "Ly",
+                                "energy",
+                                "enthalpy",
+                                "pressure",
+                                "shear_stress",
+                                "shear_modulus",
+                                "shear_modulus_affine",
+                                "bulk_modulus",
+                                "bulk_modulus_affine",
+                                "poly_stress",
+                                "poly_modulus",
+                                "poly_modulus_affine",
+                                "contacts",
+                                "contacts_iso",
+                                "rattlers",
+                                "z",
+                                "force_balance"})
+            QVERIFY2(o.contains(key) && o.value(key).isDouble(), key);
+        QCOMPARE(o.value("N").toInt(), 64);
+        QCOMPARE(o.value("alpha").toDouble(), 2.0);
+        QCOMPARE(o.value("precision").toString(), QString("long"));
+        QVERIFY(o.value("force_balance").toDouble() < 1e-14);
+        QVERIFY(o.value("contacts").toInt() >= o.value("contacts_iso").toInt());
+        QVERIFY(std::abs(o.value("pressure").toDouble() / 1e-4 - 1) < 1e-3);
+        // Full precision: 21 significant digits for long double.
+        QVERIFY(m.out.contains(QRegularExpression("\"energy\": [0-9.]{18,}e-")));
+        // The text form carries the same values.
+        const Run t = cli({"measure", file});
+        QCOMPARE(t.code, 0);
+        QVERIFY(t.out.contains("shear_modulus_affine"));
+    }
+
+    void crystalAndConvertRoundTrip() {
+        const QString xyz = path("crystal.xyz"), h5 = path("crystal.h5"), back = path("back.xyz");
+        QCOMPARE(cli({"generate", "--crystal", "--nx", "4", "--ny", "4", "--phi", "0.92",
+                      "--precision", "double", "-o", xyz})
+                     .code,
+                 0);
+        QCOMPARE(cli({"convert", xyz, h5}).code, 0);
+        QCOMPARE(cli({"convert", h5, back}).code, 0);
+        const Run a = cli({"measure", xyz, "--json"}), b = cli({"measure", back, "--json"});
+        QCOMPARE(a.code, 0);
+        QCOMPARE(a.out, b.out);
+        const QJsonObject o = json(a);
+        // The reference crystal numbers (alpha = 2, phi = 0.92, 4 x 4), given to 10 digits: half a
+        // unit of the last digit is 4e-9 relative for p.
+        QVERIFY(std::abs(o.value("pressure").toDouble() / 0.0124650286 - 1) < 5e-9);
+        QVERIFY(std::abs(o.value("bulk_modulus").toDouble() / 0.8722579181 - 1) < 1e-9);
+        QVERIFY(std::abs(o.value("shear_modulus").toDouble() / 0.5648852406 - 1) < 1e-9);
+        QCOMPARE(o.value("contacts").toInt(), 48);
+    }
+
+    void minimizeReports() {
+        const QString in = path("crystal.xyz"), out = path("min.h5");
+        const Run r = cli({"minimize", in, "-o", out, "--json", "--tol", "1e-13"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject o = json(r);
+        QCOMPARE(o.value("status").toString(), QString("converged"));
+        QVERIFY(o.value("force_balance").toDouble() < 1e-13);
+        QVERIFY(o.contains("fire_steps") && o.contains("newton_steps") && o.contains("seconds"));
+        QVERIFY(QFile::exists(out));
+    }
+
+    void notConvergedIsExitThree() {
+        // Double cannot reach 1e-14 at N = 256 (DESIGN.md section 2): status, exit 3, file kept.
+        const QString out = path("floor.h5");
+        const Run r =
+            cli({"generate", "--n", "256", "--seed", "7", "--precision", "double", "-o", out});
+        QCOMPARE(r.code, 3);
+        QVERIFY(r.err.contains("precision-floor"));
+        QVERIFY(QFile::exists(out));
+    }
+
+    void badInputs_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<int>("code");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("eta makes a diameter negative")
+            << QStringList{"generate", "--eta", "2.5"} << 2 << "--eta";
+        QTest::newRow("N = 0") << QStringList{"generate", "--n", "0"} << 2 << "--n";
+        QTest::newRow("NaN") << QStringList{"generate", "--pressure", "nan"} << 2 << "--pressure";
+        QTest::newRow("both targets")
+            << QStringList{"generate", "--phi", "0.9", "--pressure", "1e-4"} << 2 << "exactly one";
+        QTest::newRow("odd ny") << QStringList{"generate", "--crystal", "--ny", "3", "--phi", "0.9"}
+                                << 2 << "even";
+        QTest::newRow("unknown option") << QStringList{"generate", "--bogus", "1"} << 2 << "bogus";
+        QTest::newRow("bad precision")
+            << QStringList{"generate", "--precision", "quad"} << 2 << "precision";
+        QTest::newRow("unknown extension")
+            << QStringList{"generate", "--n", "8"} << 2 << "extension";
+    }
+    void badInputs() {
+        QFETCH(QStringList, args);
+        QFETCH(int, code);
+        QFETCH(QString, message);
+        const QString out =
+            path(QTest::currentDataTag() == QByteArray("unknown extension") ? "out.txt" : "bad.h5");
+        const Run r = cli(args << "-o" << out);
+        QCOMPARE(r.code, code);
+        QVERIFY2(r.err.contains(message), qPrintable(r.err));
+        QVERIFY(!QFile::exists(out));
+    }
+
+    void badFiles() {
+        // A disk overlapping its own image: N = 1 in a box smaller than its diameter.
+        const QString tiny = path("tiny.xyz");
+        writeText(tiny,
+                  "1\nLattice=\"0.5 0 0 0 0.5 0 0 0 1\" Properties=species:S:1:pos:R:3:radius:R:1\n"
+                  "A 0.1 0.1 0 0.5\n");
+        Run r = cli({"measure", tiny});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("image"), qPrintable(r.err));
+        // Truncated H5MD.
+        const QString good = path("default.h5"), cut = path("cut.h5");
+        QFile::copy(good, cut);
+        QFile f(cut);
+        QVERIFY(f.resize(f.size() / 2));
+        r = cli({"measure", cut});
+        QCOMPARE(r.code, 2);
+        QVERIFY(!r.err.isEmpty());
+        // Missing file; and minimize of a bad file leaves no output.
+        r = cli({"measure", path("missing.h5")});
+        QCOMPARE(r.code, 2);
+        const QString out = path("never.h5");
+        r = cli({"minimize", cut, "-o", out});
+        QCOMPARE(r.code, 2);
+        QVERIFY(!QFile::exists(out));
+    }
+
+    void unwritableOutput() {
+        const QString out = path("no/such/dir/x.h5");
+        const Run r = cli({"generate", "--crystal", "--phi", "0.92", "-o", out});
+        QCOMPARE(r.code, 1);
+        QVERIFY(!r.err.isEmpty());
+        QVERIFY(!QFile::exists(out));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "test_cli.moc"

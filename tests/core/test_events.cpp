@@ -1,0 +1,180 @@
+// Contact changes: located, classified, and with the paper's signatures (Secs. III A-E):
+// at a point change U (or H) and dU/dq are continuous while G jumps (alpha = 2) or only dG/dq jumps
+// (alpha = 5/2); at a jump change U itself jumps. Hyperstatic windows between a contact added and
+// one removed shrink with the pressure (figure WidthHyperstatic).
+#include "ProtocolFixtures.hpp"
+#include <QtTest>
+
+using namespace jamscope;
+using fixtures::Real;
+
+namespace {
+
+RunResult<Real> shearAtPhi(double alpha, double to, double refine = 1e-9) {
+    QuasistaticProtocol<Real> proto(fixtures::jammed(1e-3, alpha),
+                                    fixtures::spec(Protocol::Shear, Ensemble::FixedPhi));
+    RunSettings r = fixtures::run(to, 1e-3);
+    r.refine = refine;
+    return runStrain(proto, r);
+}
+
+const ContactChange* first(const RunResult<Real>& r, ChangeType type) {
+    for (const auto& e : r.events)
+        if (e.type == type)
+            return &e;
+    return nullptr;
+}
+
+// G along the path at strain q (minimized from the initial state in small steps).
+double modulusAt(double alpha, double q) {
+    QuasistaticProtocol<Real> proto(fixtures::jammed(1e-3, alpha),
+                                    fixtures::spec(Protocol::Shear, Ensemble::FixedPhi));
+    runStrain(proto, fixtures::run(q, 1e-3));
+    return double(proto.record().modulus);
+}
+
+QString name(ChangeType t) {
+    return QString::fromStdString(toString(t));
+}
+
+} // namespace
+
+class TestEvents : public QObject {
+    Q_OBJECT
+private slots:
+    // alpha = 2, fixed phi: across a point change bracketed to w = 1e-9, U changes by only
+    // dU/dq w (continuous), the stress by O(G w) (continuous first derivative), while G jumps by
+    // a finite amount. Across a jump U drops by far more than any O(w) term.
+    void pointAndJumpSignaturesLinearSprings() {
+        const RunResult<Real> r = shearAtPhi(2, 0.016);
+        const ContactChange* point = first(r, ChangeType::Point);
+        const ContactChange* jump = first(r, ChangeType::Jump);
+        QVERIFY(point && jump);
+        const double w = point->bracketHigh - point->bracketLow;
+        QVERIFY(w <= 1e-9);
+        // Scales of this packing (N = 16, p = 1e-3): A ~ 16, |Sigma| < 1e-2, |G| < 1.
+        QVERIFY2(std::abs(point->dEnergy) < 16 * 1e-2 * w * 10,
+                 qPrintable(QString::number(point->dEnergy)));
+        QVERIFY(std::abs(point->dModulus) > 1e-3);
+        QVERIFY(point->added.size() + point->removed.size() == 1);
+        QVERIFY(point->displacementExcess < 1e-12);
+        QVERIFY(std::abs(jump->dEnergy) > 1e-7);
+        QVERIFY(jump->dEnergy < 0); // a jump goes downhill
+        QVERIFY(jump->displacementExcess > 1e-4);
+    }
+
+    // The jump in G at a point change does not shrink with the bracket (alpha = 2), but it does
+    // for alpha = 5/2, where G ~ sqrt(q - q*) on one side: a 100x narrower bracket divides it by
+    // about 10.
+    void modulusContinuityDependsOnAlpha() {
+        const ContactChange lin9 = *first(shearAtPhi(2, 0.013, 1e-9), ChangeType::Point);
+        const ContactChange lin11 = *first(shearAtPhi(2, 0.013, 1e-11), ChangeType::Point);
+        QVERIFY(std::abs(lin11.dModulus / lin9.dModulus - 1) < 0.05);
+        const ContactChange hz9 = *first(shearAtPhi(2.5, 0.006, 1e-9), ChangeType::Point);
+        const ContactChange hz11 = *first(shearAtPhi(2.5, 0.006, 1e-11), ChangeType::Point);
+        QVERIFY(std::abs(hz9.strain - hz11.strain) < 1e-9);
+        const double ratio = std::abs(hz11.dModulus / hz9.dModulus);
+        QVERIFY2(ratio > 0.05 && ratio < 0.2, qPrintable(QString::number(ratio)));
+        // Hertzian: dG/dq jumps. The slope just after the change differs from the slope just
+        // before by far more than the slope changes over the same distance elsewhere.
+        const double q = hz11.strain, d = 1e-4;
+        const double before = (modulusAt(2.5, q - d) - modulusAt(2.5, q - 2 * d)) / d;
+        const double after = (modulusAt(2.5, q + 2 * d) - modulusAt(2.5, q + d)) / d;
+        const double qs = q - 10 * d; // no change between qs - 2d and qs + 2d
+        const double smoothBefore = (modulusAt(2.5, qs - d) - modulusAt(2.5, qs - 2 * d)) / d;
+        const double smoothAfter = (modulusAt(2.5, qs + 2 * d) - modulusAt(2.5, qs + d)) / d;
+        QVERIFY2(std::abs(after - before) > 10 * std::abs(smoothAfter - smoothBefore),
+                 qPrintable(QString("%1 %2 / %3 %4")
+                                .arg(before)
+                                .arg(after)
+                                .arg(smoothBefore)
+                                .arg(smoothAfter)));
+    }
+
+    // Brackets shrink to the requested width, down to 1e-12.
+    void refinementReachesTheRequestedWidth() {
+        for (double width : {1e-8, 1e-10, 1e-12}) {
+            const RunResult<Real> r = shearAtPhi(2, 0.013, width);
+            QVERIFY(!r.events.empty());
+            for (const auto& e : r.events) {
+                QVERIFY(e.bracketHigh > e.bracketLow);
+                QVERIFY2(e.bracketHigh - e.bracketLow <= width * (1 + 1e-6),
+                         qPrintable(QString::number(e.bracketHigh - e.bracketLow)));
+            }
+        }
+    }
+
+    // The adaptive stepper finds the same events as a fine uniform run (same contacts, same type,
+    // strains within the brackets) with far fewer minimizations.
+    void adaptiveFindsTheSameEvents() {
+        QuasistaticProtocol<Real> a(fixtures::jammed(1e-4),
+                                    fixtures::spec(Protocol::Shear, Ensemble::FixedPressure, 1e-4));
+        QuasistaticProtocol<Real> b = a;
+        const RunResult<Real> fine = runStrain(a, fixtures::run(0.03, 2e-5));
+        const RunResult<Real> fast = runStrain(b, fixtures::run(0.03, 1e-4, true));
+        QCOMPARE(fast.events.size(), fine.events.size());
+        QVERIFY(fine.events.size() >= 6);
+        for (std::size_t k = 0; k < fine.events.size(); ++k) {
+            QCOMPARE(name(fast.events[k].type), name(fine.events[k].type));
+            QVERIFY(fast.events[k].added == fine.events[k].added);
+            QVERIFY(fast.events[k].removed == fine.events[k].removed);
+            QVERIFY2(std::abs(fast.events[k].strain - fine.events[k].strain) < 2e-9,
+                     qPrintable(QString("%1 %2 %3")
+                                    .arg(k)
+                                    .arg(fast.events[k].strain, 0, 'g', 12)
+                                    .arg(fine.events[k].strain, 0, 'g', 12)));
+        }
+        QVERIFY(fast.minimizations * 3 < fine.minimizations);
+    }
+
+    // Figure WidthHyperstatic: at fixed p, a contact added at q1 and another removed at q2 > q1;
+    // the hyperstatic window q2 - q1 is linear in p_t and vanishes as p_t -> 0.
+    void hyperstaticWindowShrinksWithPressure() {
+        std::vector<double> widths;
+        for (double pt : {1e-4, 5e-5, 2.5e-5}) {
+            QuasistaticProtocol<Real> proto(
+                fixtures::jammed(1e-4),
+                fixtures::spec(Protocol::Shear, Ensemble::FixedPressure, pt));
+            const RunResult<Real> r = runStrain(proto, fixtures::run(0.0135, 2e-4, true));
+            // The first contact added after the initial jump, and the next one removed.
+            double q1 = -1, q2 = -1;
+            for (const auto& e : r.events) {
+                if (e.type != ChangeType::Point)
+                    continue;
+                if (q1 < 0 && e.added.size() == 1 && e.removed.empty())
+                    q1 = e.strain;
+                else if (q1 >= 0 && e.removed.size() == 1 && e.added.empty()) {
+                    q2 = e.strain;
+                    break;
+                }
+            }
+            QVERIFY(q1 > 0 && q2 > q1);
+            widths.push_back(q2 - q1);
+        }
+        QVERIFY(widths[0] > widths[1] && widths[1] > widths[2]);
+        // Linear in p_t with a common zero-pressure limit: halving p_t halves the width.
+        QVERIFY2(std::abs(widths[1] / widths[0] - 0.5) < 0.05,
+                 qPrintable(QString::number(widths[1] / widths[0])));
+        QVERIFY(std::abs(widths[2] / widths[1] - 0.5) < 0.05);
+    }
+
+    // The hexagonal crystal becomes a disordered crystal through point changes only (Sec. III F).
+    void crystalToDisorderedCrystalByPointChangesOnly() {
+        CrystalSpec c;
+        c.phi = 0.92;
+        QuasistaticProtocol<Real> proto(
+            hexagonalCrystal<Real>(c),
+            fixtures::spec(Protocol::Polydispersity, Ensemble::FixedPhi));
+        const int z0 = proto.record().contacts;
+        QCOMPARE(z0, 48);
+        const RunResult<Real> r = runStrain(proto, fixtures::run(0.3, 2e-3, true));
+        QVERIFY(r.events.size() >= 5);
+        for (const auto& e : r.events)
+            QCOMPARE(name(e.type), QString("point"));
+        QVERIFY(proto.record().contacts < z0);
+        QVERIFY(proto.record().contacts >= proto.record().contactsIso);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestEvents)
+#include "test_events.moc"

@@ -1,0 +1,161 @@
+// The moduli along the quasistatic path (linear response, d2U/dq2 = d2U/dq2|a - Xi^T H^+ Xi)
+// against finite strains with re-minimization, and the motion field dr/dq against the minimized
+// positions.
+#include "JammingGenerator.hpp"
+#include "LinearResponse.hpp"
+#include "Measurement.hpp"
+#include "Minimizer.hpp"
+#include <QtTest>
+
+using namespace jamscope;
+using Real = long double;
+
+namespace {
+
+const Packing<Real>& jammed() {
+    static const Packing<Real> p = [] {
+        JammingSpec s;
+        s.n = 32;
+        s.pressure = 1e-3;
+        s.seed = 3;
+        return generateJammed<Real>(s).packing;
+    }();
+    return p;
+}
+
+// dU/dq of a minimized state, from the exact first-derivative observables.
+Real firstDerivative(const Measurement<Real>& m, Strain s, Real A) {
+    switch (s) {
+    case Strain::Shear:
+        return -m.shearStress * A;
+    case Strain::Compression:
+        return -m.pressure;
+    case Strain::Polydispersity:
+        return -m.polyStress * A;
+    case Strain::PolydispersityFixedPhi:
+        return -m.polyStressFixedPhi * A;
+    }
+    return 0;
+}
+
+Real secondDerivative(const Measurement<Real>& m, Strain s, Real A) {
+    switch (s) {
+    case Strain::Shear:
+        return m.shearModulus * A;
+    case Strain::Compression:
+        return m.bulkModulus / A;
+    case Strain::Polydispersity:
+        return m.polyModulus * A;
+    case Strain::PolydispersityFixedPhi:
+        return m.polyModulusFixedPhi * A;
+    }
+    return 0;
+}
+
+struct Strained {
+    Packing<Real> packing;
+    Measurement<Real> m;
+};
+
+Strained strainAndRelax(Strain s, Real dq) {
+    Strained out{jammed(), {}};
+    applyAffineStrain(out.packing, s, dq);
+    MinimizerSettings tight;
+    tight.tolerance = 1e-17;
+    const auto r = minimize(out.packing, tight);
+    if (!r.converged())
+        qFatal("re-minimization failed: %s", toString(r.status).c_str());
+    out.m = measure(out.packing);
+    return out;
+}
+
+Real scaleOf(Strain s) {
+    return s == Strain::Compression ? jammed().box.area() : Real(1);
+}
+
+} // namespace
+
+class TestLinearResponse : public QObject {
+    Q_OBJECT
+private slots:
+    void modulusMatchesFiniteStrain_data() {
+        QTest::addColumn<int>("strain");
+        QTest::newRow("shear G_gamma") << int(Strain::Shear);
+        QTest::newRow("compression B") << int(Strain::Compression);
+        QTest::newRow("polydispersity G_eta") << int(Strain::Polydispersity);
+        QTest::newRow("polydispersity fixed phi") << int(Strain::PolydispersityFixedPhi);
+    }
+    // Central difference of the exact dU/dq over +-h, each strained state re-minimized: error
+    // O(h^2). Halving h must cut the error about fourfold until it reaches the floor set by the
+    // force balance (1e-17 / stiffness ~ 1e-16 in positions, over h).
+    void modulusMatchesFiniteStrain() {
+        QFETCH(int, strain);
+        const Strain s = Strain(strain);
+        const Real A = jammed().box.area();
+        const Measurement<Real> m0 = measure(jammed());
+        const Real exact = secondDerivative(m0, s, A);
+        Real previous = 0;
+        for (int k = 0; k < 2; ++k) {
+            const Real h = (k == 0 ? 2e-6L : 1e-6L) * scaleOf(s);
+            const Strained plus = strainAndRelax(s, h), minus = strainAndRelax(s, -h);
+            // The same geometric family on both sides, or the difference is meaningless.
+            QCOMPARE(QString::fromStdString(plus.m.network), QString::fromStdString(m0.network));
+            QCOMPARE(QString::fromStdString(minus.m.network), QString::fromStdString(m0.network));
+            const Real fd = (firstDerivative(plus.m, s, plus.packing.box.area()) -
+                             firstDerivative(minus.m, s, minus.packing.box.area())) /
+                            (2 * h);
+            const Real error = std::abs(fd - exact) / std::abs(exact);
+            QVERIFY2(error < 1e-6, qPrintable(QString("relative error %1").arg(double(error))));
+            if (k == 1)
+                QVERIFY2(error < 0.4 * previous || error < 1e-10,
+                         qPrintable(QString("not O(h^2): %1 then %2")
+                                        .arg(double(previous))
+                                        .arg(double(error))));
+            previous = error;
+        }
+        // Relaxation only lowers the modulus: Xi^T H^+ Xi >= 0.
+        const auto response =
+            LinearResponse<Real>(
+                jammed(),
+                ContactNetwork<Real>(jammed().size(),
+                                     contactsAmong(jammed(), findPairs(jammed(), Real(0.1)))))
+                .respond(s);
+        QVERIFY(response.total <= response.affine);
+    }
+
+    // Positions after a strain step dq, minimized, equal the affine map plus dq * dr/dq to
+    // O(dq^2): halving dq quarters the discrepancy.
+    void motionFieldPredictsPositions() {
+        const Packing<Real>& p = jammed();
+        const ContactNetwork<Real> net(p.size(), contactsAmong(p, findPairs(p, Real(0.1))));
+        const LinearResponse<Real> response(p, net);
+        const auto shear = response.respond(Strain::Shear);
+        Real previous = 0;
+        for (int k = 0; k < 3; ++k) {
+            const Real h = Real(4e-5) / Real(1 << k);
+            Packing<Real> affine = p;
+            applyAffineStrain(affine, Strain::Shear, h);
+            const Strained relaxed = strainAndRelax(Strain::Shear, h);
+            Vector<Real> dev = relaxed.packing.positions - affine.positions - h * shear.motion;
+            // Remove the global translation and ignore rattlers (they are not determined).
+            Vec2<Real> mean = Vec2<Real>::Zero();
+            for (int i = 0; i < p.size(); ++i)
+                if (!net.isRattler(i))
+                    mean += dev.segment<2>(2 * i);
+            mean /= Real(net.nonRattlerCount());
+            Real worst = 0;
+            for (int i = 0; i < p.size(); ++i)
+                if (!net.isRattler(i))
+                    worst = std::max(worst, (dev.segment<2>(2 * i) - mean).norm());
+            const Real motionScale = h * shear.motion.cwiseAbs().maxCoeff();
+            QVERIFY(worst < 1e-2 * motionScale);
+            if (k > 0)
+                QVERIFY2(worst < 0.3 * previous,
+                         qPrintable(QString("%1 -> %2").arg(double(previous)).arg(double(worst))));
+            previous = worst;
+        }
+    }
+};
+
+QTEST_APPLESS_MAIN(TestLinearResponse)
+#include "test_linear_response.moc"
