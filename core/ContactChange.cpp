@@ -28,8 +28,12 @@ double displacementExcess(const QuasistaticProtocol<Real>& protocol, const Packi
         applyAffineStrain(carried, Strain::Compression, b.box.area() - carried.box.area());
     const int n = a.size();
     std::vector<int> used;
+    // Disks that carry load on either side. A disk that is a rattler on one side has no force
+    // there and stays where it was (its motion field is zero), so it is predicted too; and a
+    // change to an unjammed state (no backbone left) is judged by how the jammed side's disks
+    // moved.
     for (int i = 0; i < n; ++i)
-        if (!ra.rattler[i] && !rb.rattler[i])
+        if (!ra.rattler[i] || !rb.rattler[i])
             used.push_back(i);
     if (used.empty())
         return 0;

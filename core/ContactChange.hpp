@@ -7,7 +7,8 @@
 // bracket the change (width w = q_b - q_a), the non-affine displacement u = r_b - affine(r_a) of a
 // continuous path with one kink is u = w (t v_a + (1 - t) v_b) + O(w^2) for some t in [0, 1], where
 // v = dr/dq from linear response on each side. The displacement excess is the largest per-disk
-// residual of the best such t (global translation removed, rattlers of either side excluded). A
+// residual of the best such t (global translation removed, over disks that are non-rattlers on
+// at least one side). A
 // jump moves disks by a finite distance, so its excess does not shrink with w; a point change has
 // an excess O(w^2). The change is a jump when the excess exceeds jumpThreshold = 1e-6 <sigma>,
 // evaluated on brackets no wider than classificationWidth = 1e-7, where w^2 |d2r/dq2| is at most

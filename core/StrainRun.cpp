@@ -27,7 +27,18 @@ public:
     Runner(QuasistaticProtocol<Real>& protocol, const RunSettings& s, const RunCallbacks<Real>& cb)
         : protocol_(protocol), s_(s), cb_(cb) {}
 
+    // A step that makes the packing invalid (eta giving a diameter <= 0, a box smaller than a
+    // disk) ends the run with the reason; every state computed so far is kept.
     RunResult<Real> run() {
+        try {
+            return steps();
+        } catch (const BadInput& e) {
+            return stop(e.what());
+        }
+    }
+
+private:
+    RunResult<Real> steps() {
         result_.records.push_back(protocol_.record());
         result_.states.push_back(protocol_.state());
         const double start = protocol_.strain();
@@ -71,7 +82,6 @@ public:
         return std::move(result_);
     }
 
-private:
     bool cancelled() const { return s_.cancel && s_.cancel->load(std::memory_order_relaxed); }
     RunResult<Real> stop(const std::string& why) {
         result_.stopReason = why;

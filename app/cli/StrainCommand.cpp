@@ -1,12 +1,16 @@
 #include "Arguments.hpp"
 #include "Commands.hpp"
 #include "Error.hpp"
+#include "Preset.hpp"
 #include "StrainRun.hpp"
 #include "io/EventsFile.hpp"
 #include "io/PackingFile.hpp"
 #include "io/TrajectoryFile.hpp"
+#include <chrono>
 #include <cmath>
 #include <iostream>
+#include <optional>
+#include <unistd.h>
 
 namespace jamscope::cli {
 
@@ -26,18 +30,29 @@ the step while the contact network is unchanged and the linear-response predicti
 it at events. Every contact change is located by bisection to a bracket of TOL (default 1e-9, at
 most 1e-7; down to 1e-12 or the precision floor) and classified as a point or jump change (see
 docs/events.md). Writes the trajectory (H5MD: positions and observables per step) and the events
-(JSON list). Ctrl-C stops the run and writes everything computed so far.
+(JSON list); --final also writes the last state as a packing. Ctrl-C stops the run and writes
+everything computed so far. Presets are the paper's example systems (resources/presets).
 Default tolerance: 1e-14 at fixed phi, 1e-13 at fixed pressure (the paper's).
 )";
 
 template <class Real>
-int strain(Arguments& a, const std::string& in, const std::string& out) {
+int strain(Arguments& a, const std::string& in, const std::string& out,
+           const std::optional<Preset>& preset) {
     ProtocolSpec spec;
-    spec.protocol = parseProtocol(a.text("protocol").value_or("shear"));
-    spec.ensemble = parseEnsemble(a.text("ensemble").value_or("phi"));
-    const auto pressure = a.real("pressure", 0, 1);
+    spec.protocol = preset ? preset->protocol : Protocol::Shear;
+    spec.ensemble = preset ? preset->ensemble : Ensemble::FixedPhi;
+    if (const auto name = a.text("protocol"))
+        spec.protocol = parseProtocol(*name);
+    if (const auto name = a.text("ensemble"))
+        spec.ensemble = parseEnsemble(*name);
+    std::optional<double> pressure = a.real("pressure", 0, 1);
+    if (!pressure && preset && preset->ensemble == Ensemble::FixedPressure &&
+        spec.ensemble == Ensemble::FixedPressure)
+        pressure = preset->pressure;
     RunSettings run;
-    const auto to = a.real("to", -1e6, 1e6);
+    std::optional<double> to = a.real("to", -1e6, 1e6);
+    if (!to && preset)
+        to = preset->to;
     if (!to)
         throw UsageError("strain: --to Q (the final strain) is required");
     run.target = *to;
@@ -45,12 +60,15 @@ int strain(Arguments& a, const std::string& in, const std::string& out) {
     const auto step = a.real("step", 1e-15, 1);
     if (step && run.adaptive)
         throw UsageError("strain: give --step or --adaptive, not both");
-    run.step = step.value_or(1e-4);
+    run.step = step.value_or(preset ? preset->step : 1e-4);
     run.refine = a.real("refine", 1e-15, 1e-7).value_or(1e-9);
     const double defaultTol = spec.ensemble == Ensemble::FixedPressure ? 1e-13 : 1e-14;
     spec.minimizer.tolerance = a.real("tol", 0, 1).value_or(defaultTol);
     const auto eventsPath = a.text("events");
+    const auto finalPath = a.text("final");
     a.finish();
+    if (finalPath)
+        packingFormatOf(*finalPath);
     spec.minimizer.cancel = Interrupt::flag();
     run.cancel = Interrupt::flag();
 
@@ -73,16 +91,36 @@ int strain(Arguments& a, const std::string& in, const std::string& out) {
     const double start = protocol.strain();
     const std::string name = strainName(spec.protocol);
     RunCallbacks<Real> callbacks;
+    // On a terminal one line rewritten at most ten times a second; in a log one line per 10%.
+    const bool terminal = isatty(STDERR_FILENO);
+    auto last = std::chrono::steady_clock::now();
+    int lastDecile = 0;
     callbacks.onStep = [&](const StateRecord<Real>& r, const Packing<Real>&) {
         const double done = run.target == start ? 1 : (r.strain - start) / (run.target - start);
-        std::cerr << "\rstrain: " << name << " = " << r.strain << " (" << int(100 * done)
-                  << "%), contacts " << r.contacts << "/" << r.contactsIso << "   " << std::flush;
+        const auto now = std::chrono::steady_clock::now();
+        const int decile = static_cast<int>(10 * done);
+        if (terminal ? now - last < std::chrono::milliseconds(100) : decile == lastDecile)
+            return;
+        last = now;
+        lastDecile = decile;
+        std::cerr << (terminal ? "\r" : "") << "strain: " << name << " = " << r.strain << " ("
+                  << int(100 * done) << "%), contacts " << r.contacts << "/" << r.contactsIso
+                  << (terminal ? "   " : "\n") << std::flush;
+    };
+    callbacks.onEvent = [&](const ContactChange& e) {
+        std::cerr << (terminal ? "\r" : "") << "strain: " << toString(e.type) << " change at "
+                  << name << " = " << e.strain << " (+" << e.added.size() << " -"
+                  << e.removed.size() << " contacts)" << std::string(terminal ? 20 : 0, ' ')
+                  << '\n';
     };
     const RunResult<Real> result = runStrain(protocol, run, callbacks);
-    std::cerr << '\n';
+    if (terminal)
+        std::cerr << '\n';
     writeTrajectory(out, spec, result);
     if (eventsPath)
         writeEvents(*eventsPath, result.events);
+    if (finalPath)
+        writePacking(*finalPath, protocol.state());
     int points = 0, jumps = 0;
     for (const auto& e : result.events)
         (e.type == ChangeType::Point ? points : jumps)++;
@@ -105,21 +143,35 @@ int strain(Arguments& a, const std::string& in, const std::string& out) {
 } // namespace
 
 int strainCommand(const std::vector<std::string>& args) {
-    Arguments a("strain", args, {"adaptive", "help", "h"});
+    Arguments a("strain", args, {"adaptive", "list-presets", "help", "h"});
     if (a.flag("help") || a.flag("h")) {
         std::cout << help;
         return Ok;
     }
+    if (a.flag("list-presets")) {
+        for (const auto& name : presetNames()) {
+            const Preset p = loadPreset(name);
+            std::cout << name << std::string(name.size() < 16 ? 16 - name.size() : 1, ' ')
+                      << p.title << " [figure " << p.figure << "]\n    " << p.description << '\n';
+        }
+        return Ok;
+    }
     const auto out = a.text("o");
     const auto precisionName = a.text("precision");
-    if (a.positional().size() != 1 || !out)
-        throw UsageError("strain: give one input file and -o TRAJ.h5 (see --help)");
-    const std::string in = a.positional()[0];
+    std::optional<Preset> preset;
+    if (const auto name = a.text("preset"))
+        preset = loadPreset(*name);
+    if (a.positional().size() != (preset ? 0u : 1u) || !out)
+        throw UsageError("strain: give one input file (or --preset NAME) and -o TRAJ.h5 (see "
+                         "--help)");
+    const std::string in = preset ? preset->packingPath : a.positional()[0];
     packingFormatOf(in);
+    packingFormatOf(*out);
     const Precision precision =
         precisionName ? parsePrecision(*precisionName) : packingFilePrecision(in);
     Interrupt::install();
-    return withPrecision(precision, [&](auto zero) { return strain<decltype(zero)>(a, in, *out); });
+    return withPrecision(precision,
+                         [&](auto zero) { return strain<decltype(zero)>(a, in, *out, preset); });
 }
 
 } // namespace jamscope::cli

@@ -1,0 +1,163 @@
+// jamscope-cli strain end to end: presets, the events JSON other tools read, bad input, and
+// Ctrl-C keeping everything computed so far in a valid trajectory.
+#include "io/TrajectoryFile.hpp"
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <csignal>
+
+namespace {
+
+struct Run {
+    int code = -1;
+    QString out, err;
+};
+
+Run cli(const QStringList& args) {
+    QProcess p;
+    p.start(QStringLiteral(JAMSCOPE_CLI), args);
+    if (!p.waitForFinished(300000))
+        qFatal("jamscope-cli did not finish");
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
+            QString::fromUtf8(p.readAllStandardOutput()),
+            QString::fromUtf8(p.readAllStandardError())};
+}
+
+QJsonArray events(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return QJsonDocument::fromJson(f.readAll()).array();
+}
+
+} // namespace
+
+class TestStrainCli : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir;
+    QString path(const QString& name) const { return dir.filePath(name); }
+
+private slots:
+    // Each preset shows the phenomenon it is named after (resources/presets/*.preset).
+    void presetsShowTheirEvents_data() {
+        QTest::addColumn<QString>("preset");
+        QTest::addColumn<QStringList>("types");
+        QTest::newRow("jump") << "jump" << QStringList{"jump"};
+        QTest::newRow("point") << "point" << QStringList{"point", "point"};
+        QTest::newRow("gamma-pressure")
+            << "gamma-pressure" << QStringList{"jump", "point", "point"};
+        QTest::newRow("hertzian") << "hertzian" << QStringList{"point", "point"};
+    }
+    void presetsShowTheirEvents() {
+        QFETCH(QString, preset);
+        QFETCH(QStringList, types);
+        const QString traj = path(preset + ".h5"), ev = path(preset + ".json");
+        const Run r = cli({"strain", "--preset", preset, "-o", traj, "--events", ev});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonArray list = events(ev);
+        QCOMPARE(list.size(), types.size());
+        for (int k = 0; k < list.size(); ++k) {
+            const QJsonObject e = list[k].toObject();
+            QCOMPARE(e.value("type").toString(), types[k]);
+            for (const char* key :
+                 {"strain", "bracket", "added", "removed", "dU", "dG", "displacement_excess"})
+                QVERIFY2(e.contains(key), key);
+            const QJsonArray bracket = e.value("bracket").toArray();
+            QVERIFY(bracket[1].toDouble() - bracket[0].toDouble() <= 1e-9);
+            QVERIFY(e.value("strain").toDouble() >= bracket[0].toDouble());
+            QVERIFY(e.value("strain").toDouble() <= bracket[1].toDouble());
+            // A point change adds or removes contacts without moving the disks.
+            if (types[k] == "point")
+                QVERIFY(e.value("displacement_excess").toDouble() < 1e-9);
+            else
+                QVERIFY(e.value("displacement_excess").toDouble() > 1e-4);
+        }
+        const auto t = jamscope::readTrajectory<long double>(traj.toStdString());
+        QVERIFY(t.frames.size() > 10);
+    }
+
+    void listsPresets() {
+        const Run r = cli({"strain", "--list-presets"});
+        QCOMPARE(r.code, 0);
+        for (const char* name : {"jump", "point", "crystal", "hertzian", "gamma-pressure"})
+            QVERIFY2(r.out.contains(name), name);
+    }
+
+    void generatedPackingEveryProtocol_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::newRow("shear phi") << QStringList{"--protocol", "shear", "--to", "0.002"};
+        QTest::newRow("shear p") << QStringList{"--protocol", "shear", "--ensemble",
+                                                "pressure",   "--to",  "0.002"};
+        QTest::newRow("poly phi") << QStringList{"--protocol", "poly", "--to", "0.202"};
+        QTest::newRow("poly p") << QStringList{"--protocol", "poly", "--ensemble", "pressure",
+                                               "--pressure", "2e-4", "--to",       "0.202"};
+        QTest::newRow("compress") << QStringList{"--protocol", "compress", "--to", "0.86",
+                                                 "--adaptive"};
+    }
+    void generatedPackingEveryProtocol() {
+        QFETCH(QStringList, args);
+        const QString in = path("g.h5");
+        if (!QFile::exists(in))
+            QCOMPARE(cli({"generate", "--n", "16", "--seed", "3", "-o", in}).code, 0);
+        const QString out = path("g-" + QString::fromLatin1(QTest::currentDataTag()) + ".h5");
+        const QString final = path("final.xyz");
+        QFile::remove(final);
+        const Run r = cli(QStringList{"strain", in, "-o", out, "--final", final} + args);
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(QFile::exists(out));
+        QCOMPARE(cli({"measure", final, "--json"}).code, 0);
+    }
+
+    void badInput_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("protocol") << QStringList{"--protocol", "twist", "--to", "1"} << "protocol";
+        QTest::newRow("compress at p")
+            << QStringList{"--protocol", "compress", "--ensemble", "pressure", "--to", "0.9"}
+            << "compression";
+        QTest::newRow("no target") << QStringList{"--protocol", "shear"} << "--to";
+        QTest::newRow("step and adaptive")
+            << QStringList{"--to", "0.1", "--step", "1e-3", "--adaptive"} << "--adaptive";
+        QTest::newRow("eta makes a diameter negative")
+            << QStringList{"--protocol", "poly", "--to", "3", "--step", "0.5"} << "diameter";
+    }
+    void badInput() {
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        const QString in = path("g.h5");
+        if (!QFile::exists(in))
+            QCOMPARE(cli({"generate", "--n", "16", "--seed", "3", "-o", in}).code, 0);
+        const QString out = path("bad.h5");
+        const Run r = cli(QStringList{"strain", in, "-o", out} + args);
+        QVERIFY(r.code == 2 || r.code == 3);
+        QVERIFY2(r.err.contains(message), qPrintable(r.err));
+        if (r.code == 2)
+            QVERIFY(!QFile::exists(out));
+        const Run u = cli({"strain", "--preset", "nonexistent", "-o", out});
+        QCOMPARE(u.code, 2);
+        QVERIFY(u.err.contains("available"));
+    }
+
+    // Ctrl-C: the run stops, and the trajectory so far is written and readable.
+    void interruptKeepsAValidTrajectory() {
+        const QString out = path("long.h5");
+        QProcess p;
+        p.start(QStringLiteral(JAMSCOPE_CLI),
+                {"strain", "--preset", "crystal", "--step", "1e-6", "-o", out});
+        QVERIFY(p.waitForStarted());
+        QTest::qWait(1500);
+        QCOMPARE(p.state(), QProcess::Running);
+        ::kill(static_cast<pid_t>(p.processId()), SIGINT);
+        QVERIFY(p.waitForFinished(60000));
+        QCOMPARE(p.exitCode(), 130);
+        const auto t = jamscope::readTrajectory<long double>(out.toStdString());
+        QVERIFY(t.frames.size() >= 2);
+        QVERIFY(t.observables.back().strain > 0);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestStrainCli)
+#include "test_strain_cli.moc"
