@@ -129,8 +129,12 @@ private:
     }
 
     // Bisects every change between a and b (whose networks differ) down to the refinement width.
-    bool locate(Side<Real> a, const Side<Real>& b) {
+    // After each change the path goes on from the state just past it, so that the state at the
+    // end of the step (returned in b) is the one the quasistatic path reaches: after a jump the
+    // disks settle from where the old minimum vanished, not from wherever the step began.
+    bool locate(Side<Real> a, Side<Real>& b) {
         const double width = std::min(s_.refine, classificationWidth);
+        const double end = b.record.strain;
         while (a.record.network != b.record.network) {
             Side<Real> lo = a, hi = b;
             while (std::abs(hi.record.strain - lo.record.strain) > width) {
@@ -144,12 +148,31 @@ private:
                     return false;
                 (m.record.network == lo.record.network ? lo : hi) = std::move(m);
             }
+            if (hi.record.strain == end) {
+                // The change was only ever seen at the end of the step, reached from further
+                // back; near a fold that path can cross into the next basin early. Confirm it
+                // from the bracket's lower side.
+                Side<Real> m;
+                if (!minimized(lo, end - lo.record.strain, m))
+                    return false;
+                if (m.record.network == lo.record.network) {
+                    b = std::move(m);
+                    return true;
+                }
+                hi = std::move(m);
+            }
             ContactChange c = describeChange(protocol_, lo.state, lo.record, hi.state, hi.record);
             c.stepIndex = static_cast<int>(result_.records.size());
             result_.events.push_back(c);
             if (cb_.onEvent)
                 cb_.onEvent(c);
             a = std::move(hi);
+            if (std::abs(end - a.record.strain) <= width) {
+                b = a;
+                return true;
+            }
+            if (!minimized(a, end - a.record.strain, b))
+                return false;
         }
         return true;
     }
