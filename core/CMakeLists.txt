@@ -4,6 +4,7 @@ add_library(jamscope_core STATIC
   ContactChange.cpp
   ContactNetwork.cpp
   FireMinimizer.cpp
+  Frame.cpp
   HexagonalCrystal.cpp
   Interaction.cpp
   JammingGenerator.cpp
@@ -17,6 +18,7 @@ add_library(jamscope_core STATIC
   Preset.cpp
   Protocol.cpp
   QuasistaticProtocol.cpp
+  Session.cpp
   Strain.cpp
   StrainRun.cpp
   io/AtomicFile.cpp

@@ -19,6 +19,15 @@ QuasistaticProtocol<Real>::QuasistaticProtocol(Packing<Real> initial, ProtocolSp
 }
 
 template <class Real>
+QuasistaticProtocol<Real>::QuasistaticProtocol(Packing<Real> state, StateRecord<Real> record,
+                                               ProtocolSpec spec)
+    : spec_(std::move(spec)), state_(std::move(state)), record_(std::move(record)) {
+    spec_.validate();
+    spec_.minimizer.ensemble = spec_.ensemble;
+    spec_.minimizer.targetPressure = spec_.targetPressure;
+}
+
+template <class Real>
 double QuasistaticProtocol<Real>::strainOf(const Packing<Real>& p) const {
     switch (spec_.protocol) {
     case Protocol::Shear:

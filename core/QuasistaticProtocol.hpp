@@ -40,6 +40,9 @@ public:
     /// Minimizes the initial packing in the protocol's ensemble. Throws BadInput for invalid
     /// input.
     QuasistaticProtocol(Packing<Real> initial, ProtocolSpec spec);
+    /// Continues from an already minimized state and its record (no minimization), with new
+    /// settings of the same protocol and ensemble (e.g. another cancel flag).
+    QuasistaticProtocol(Packing<Real> state, StateRecord<Real> record, ProtocolSpec spec);
 
     const ProtocolSpec& spec() const { return spec_; }
     const Packing<Real>& state() const { return state_; }

@@ -1,0 +1,36 @@
+#pragma once
+// The GUI thread's handle on the engine thread: it starts a QThread running an EngineWorker,
+// forwards commands as queued calls (so they run in order, in the engine thread), and shuts the
+// thread down cleanly when destroyed, even mid-run (pause first, then quit and wait).
+#include "EngineWorker.hpp"
+#include <QThread>
+#include <limits>
+
+namespace jamscope {
+
+class Engine : public QObject {
+    Q_OBJECT
+public:
+    explicit Engine(QObject* parent = nullptr);
+    ~Engine() override;
+
+    EngineWorker* worker() const { return worker_; }
+
+    void loadPacking(const QString& path);
+    void loadPreset(const QString& name);
+    void generate(const GenerateRequest& request);
+    void configure(const SessionSettings& settings, Precision precision);
+    void step();
+    void run(double target = std::numeric_limits<double>::infinity());
+    void pause() { worker_->pause(); }
+    void stepBack();
+    void reverse();
+    void reset();
+    void savePacking(const QString& path);
+
+private:
+    QThread thread_;
+    EngineWorker* worker_; // owned by the thread: deleted on its finished() signal
+};
+
+} // namespace jamscope

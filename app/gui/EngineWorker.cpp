@@ -1,0 +1,220 @@
+#include "EngineWorker.hpp"
+#include "Error.hpp"
+#include "Preset.hpp"
+#include "io/PackingFile.hpp"
+#include <QMutexLocker>
+#include <cmath>
+#include <limits>
+
+namespace jamscope {
+
+EngineWorker::EngineWorker(QObject* parent) : QObject(parent) {
+    qRegisterMetaType<SessionSettings>();
+    qRegisterMetaType<GenerateRequest>();
+    qRegisterMetaType<Precision>();
+}
+
+EngineWorker::~EngineWorker() = default;
+
+FramePtr EngineWorker::takeLatestFrame() {
+    QMutexLocker lock(&mutex_);
+    framePending_.store(false);
+    return latest_;
+}
+
+std::vector<FramePtr> EngineWorker::frames() const {
+    QMutexLocker lock(&mutex_);
+    return history_;
+}
+
+FramePtr EngineWorker::frameAt(long index) const {
+    QMutexLocker lock(&mutex_);
+    if (index < 0 || index >= static_cast<long>(history_.size()))
+        return {};
+    return history_[index];
+}
+
+long EngineWorker::frameCount() const {
+    QMutexLocker lock(&mutex_);
+    return static_cast<long>(history_.size());
+}
+
+void EngineWorker::publish(const FramePtr& frame, bool appendToHistory) {
+    {
+        QMutexLocker lock(&mutex_);
+        latest_ = frame;
+        if (appendToHistory) {
+            // After a step back the history is cut at the current frame before growing again.
+            if (!history_.empty() && frame->index <= history_.back()->index)
+                history_.resize(std::max<long>(0, frame->index));
+            history_.push_back(frame);
+        }
+    }
+    if (!framePending_.exchange(true))
+        emit frameReady();
+}
+
+template <class F>
+void EngineWorker::guarded(const char* what, F&& f) {
+    // Nothing the user does may crash the engine: bad input and failed runs become messages, and
+    // the last good state stays.
+    try {
+        f();
+    } catch (const Cancelled&) {
+        emit message(QStringLiteral("%1 cancelled").arg(what));
+    } catch (const std::exception& e) {
+        emit errorOccurred(QStringLiteral("%1: %2").arg(what, QString::fromStdString(e.what())));
+    }
+}
+
+void EngineWorker::start(const Packing<long double>& initial, const QString& title) {
+    std::unique_ptr<Session> next = Session::create(precision_, initial, settings_);
+    session_ = std::move(next);
+    {
+        QMutexLocker lock(&mutex_);
+        history_.clear();
+    }
+    emit sessionStarted(title);
+    publish(session_->current(), true);
+}
+
+void EngineWorker::loadPacking(const QString& path) {
+    guarded("Open", [&] {
+        const std::string file = path.toStdString();
+        // The file decides the precision unless the user chose one.
+        const Packing<long double> p = readPacking<long double>(file);
+        start(p, path);
+    });
+}
+
+void EngineWorker::loadPreset(const QString& name) {
+    guarded("Preset", [&] {
+        const Preset preset = jamscope::loadPreset(name.toStdString());
+        SessionSettings s = settings_;
+        s.spec.protocol = preset.protocol;
+        s.spec.ensemble = preset.ensemble;
+        s.spec.targetPressure = preset.pressure;
+        s.spec.minimizer.tolerance = preset.ensemble == Ensemble::FixedPressure ? 1e-13 : 1e-14;
+        s.step = preset.step;
+        s.direction = preset.to >= 0 ? 1 : -1;
+        settings_ = s;
+        start(readPacking<long double>(preset.packingPath), QString::fromStdString(preset.title));
+        emit presetLoaded(name, settings_);
+    });
+}
+
+void EngineWorker::generate(const GenerateRequest& request) {
+    running_.store(true);
+    pause_.store(false);
+    emit busyChanged(true);
+    guarded("New packing", [&] {
+        Packing<long double> p;
+        if (request.crystal) {
+            p = hexagonalCrystal<long double>(request.lattice);
+        } else {
+            JammingSpec spec = request.jamming;
+            spec.minimizer.cancel = &pause_;
+            p = generateJammed<long double>(spec, [this](const JammingProgress& g) {
+                    emit message(QStringLiteral("Compressing: phi = %1, p = %2")
+                                     .arg(g.phi, 0, 'f', 5)
+                                     .arg(g.pressure, 0, 'g', 3));
+                }).packing;
+        }
+        start(p, request.crystal ? QStringLiteral("Hexagonal crystal")
+                                 : QStringLiteral("Disordered packing"));
+    });
+    running_.store(false);
+    emit busyChanged(false);
+}
+
+void EngineWorker::configure(const SessionSettings& settings, Precision precision) {
+    guarded("Settings", [&] {
+        const bool precisionChanged = precision != precision_;
+        settings_ = settings;
+        precision_ = precision;
+        if (!session_)
+            return;
+        if (precisionChanged) {
+            start(
+                session_->state(),
+                QStringLiteral("Precision: %1").arg(QString::fromStdString(toString(precision_))));
+            return;
+        }
+        const long before = session_->index();
+        const FramePtr f = session_->configure(settings_);
+        publish(f, f->index != before);
+    });
+}
+
+void EngineWorker::step() {
+    if (!session_)
+        return;
+    guarded("Step", [&] {
+        pause_.store(false);
+        const double target = session_->strain() + settings_.direction * settings_.step;
+        const std::string why =
+            session_->advance(target, &pause_, [this](const FramePtr& f) { publish(f, true); });
+        if (!why.empty() && why != "cancelled")
+            emit errorOccurred(QStringLiteral("Step stopped: %1").arg(QString::fromStdString(why)));
+    });
+}
+
+void EngineWorker::run(double target) {
+    if (!session_)
+        return;
+    running_.store(true);
+    pause_.store(false);
+    emit busyChanged(true);
+    guarded("Run", [&] {
+        const double end =
+            std::isfinite(target) ? target : session_->strain() + settings_.direction * 1e6;
+        const std::string why =
+            session_->advance(end, &pause_, [this](const FramePtr& f) { publish(f, true); });
+        if (why == "cancelled")
+            emit message(QStringLiteral("Paused"));
+        else if (!why.empty())
+            emit errorOccurred(QStringLiteral("Run stopped: %1").arg(QString::fromStdString(why)));
+    });
+    running_.store(false);
+    emit busyChanged(false);
+}
+
+void EngineWorker::stepBack() {
+    if (!session_)
+        return;
+    if (session_->back())
+        publish(session_->current(), true);
+    else
+        emit message(QStringLiteral("At the first state"));
+}
+
+void EngineWorker::reverse() {
+    settings_.direction = -settings_.direction;
+    if (session_)
+        session_->configure(settings_);
+    emit message(settings_.direction > 0 ? QStringLiteral("Straining forward")
+                                         : QStringLiteral("Straining backward"));
+}
+
+void EngineWorker::reset() {
+    if (!session_)
+        return;
+    session_->reset();
+    {
+        QMutexLocker lock(&mutex_);
+        history_.clear();
+    }
+    emit sessionStarted(QStringLiteral("Reset"));
+    publish(session_->current(), true);
+}
+
+void EngineWorker::savePacking(const QString& path) {
+    if (!session_)
+        return;
+    guarded("Save", [&] {
+        writePacking(path.toStdString(), session_->state());
+        emit message(QStringLiteral("Saved %1").arg(path));
+    });
+}
+
+} // namespace jamscope

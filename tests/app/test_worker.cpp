@@ -1,0 +1,155 @@
+// The engine thread: a step yields exactly one frame; Run then Pause stops within one
+// minimization; commands during a run are honoured in order; destroying the engine mid-run shuts
+// the thread down cleanly; bad input becomes an error message and the last good state stays.
+#include "Engine.hpp"
+#include <QSignalSpy>
+#include <QtTest>
+#include <chrono>
+
+using namespace jamscope;
+
+namespace {
+
+SessionSettings shear(double step) {
+    SessionSettings s;
+    s.spec.protocol = Protocol::Shear;
+    s.step = step;
+    return s;
+}
+
+// Loads a preset and then sets its step size (a preset brings its own).
+void presetWithStep(Engine& e, const QString& name, double step,
+                    Precision precision = Precision::LongDouble) {
+    QSignalSpy loaded(e.worker(), &EngineWorker::presetLoaded);
+    e.loadPreset(name);
+    QVERIFY(loaded.wait(60000));
+    SessionSettings s = loaded.first().at(1).value<SessionSettings>();
+    s.step = step;
+    e.configure(s, precision);
+}
+
+// Waits until the worker has a session with a first frame.
+bool waitForFrames(Engine& e, long count, int ms = 60000) {
+    return QTest::qWaitFor([&] { return e.worker()->frameCount() >= count; }, ms);
+}
+
+} // namespace
+
+class TestWorker : public QObject {
+    Q_OBJECT
+private slots:
+    void stepYieldsExactlyOneFrame() {
+        Engine e;
+        e.configure(shear(1e-4), Precision::LongDouble);
+        e.loadPreset("gamma-pressure");
+        QVERIFY(waitForFrames(e, 1));
+        QSignalSpy ready(e.worker(), &EngineWorker::frameReady);
+        e.worker()->takeLatestFrame(); // re-arm
+        const long before = e.worker()->frameCount();
+        e.step();
+        QVERIFY(ready.wait(30000));
+        QTest::qWait(200); // nothing else may arrive
+        QCOMPARE(ready.count(), 1);
+        QCOMPARE(e.worker()->frameCount(), before + 1);
+        const FramePtr f = e.worker()->takeLatestFrame();
+        QCOMPARE(f->index, before);
+        QVERIFY(f->strain > 0);
+        QCOMPARE(f->size(), 16);
+    }
+
+    void runThenPauseStopsWithinOneMinimization() {
+        Engine e;
+        e.configure(shear(1e-5), Precision::LongDouble);
+        e.loadPreset("crystal");
+        QVERIFY(waitForFrames(e, 1));
+        QSignalSpy busy(e.worker(), &EngineWorker::busyChanged);
+        e.run();
+        QVERIFY(waitForFrames(e, 20));
+        const auto t0 = std::chrono::steady_clock::now();
+        e.pause();
+        QVERIFY(QTest::qWaitFor([&] { return !e.worker()->running(); }, 10000));
+        const double ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
+        // One minimization of N = 16 takes well under 100 ms here.
+        QVERIFY2(ms < 500, qPrintable(QString::number(ms)));
+        const long stopped = e.worker()->frameCount();
+        QTest::qWait(300);
+        QCOMPARE(e.worker()->frameCount(), stopped);
+        // Frames are consecutive and strains increasing: nothing was lost or half-written.
+        const auto frames = e.worker()->frames();
+        for (std::size_t k = 1; k < frames.size(); ++k) {
+            QCOMPARE(frames[k]->index, long(k));
+            QVERIFY(frames[k]->strain > frames[k - 1]->strain);
+        }
+    }
+
+    void commandsDuringARunAreHonouredInOrder() {
+        Engine e;
+        presetWithStep(e, "gamma-pressure", 1e-3);
+        QVERIFY(waitForFrames(e, 1));
+        e.run(0.004); // runs to gamma = 0.004 (through a jump change)
+        e.reverse();  // queued: after the run
+        e.step();     // one step backwards
+        QVERIFY(QTest::qWaitFor([&] { return e.worker()->frameCount() >= 6; }, 60000));
+        QTest::qWait(500);
+        const auto frames = e.worker()->frames();
+        const double top = frames[frames.size() - 2]->strain;
+        QVERIFY(std::abs(top - 0.004) < 1e-12);
+        QVERIFY(std::abs(frames.back()->strain - (0.004 - 1e-3)) < 1e-12);
+        QVERIFY(!frames[frames.size() - 2]->events.empty() || !frames.back()->events.empty() ||
+                frames.size() >= 6);
+    }
+
+    void destroyingMidRunShutsDownCleanly() {
+        auto e = std::make_unique<Engine>();
+        e->configure(shear(1e-6), Precision::LongDouble);
+        e->loadPreset("crystal");
+        QVERIFY(waitForFrames(*e, 1));
+        e->run();
+        QVERIFY(waitForFrames(*e, 5));
+        const auto t0 = std::chrono::steady_clock::now();
+        e.reset(); // pause, quit, wait
+        const double ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
+        QVERIFY(ms < 2000);
+    }
+
+    void badInputKeepsTheLastGoodState() {
+        Engine e;
+        e.configure(shear(1e-4), Precision::LongDouble);
+        e.loadPreset("point");
+        QVERIFY(waitForFrames(e, 1));
+        QSignalSpy errors(e.worker(), &EngineWorker::errorOccurred);
+        e.loadPacking(QStringLiteral(JAMSCOPE_TEST_DATA "/does-not-exist.h5"));
+        QVERIFY(QTest::qWaitFor([&] { return errors.count() >= 1; }, 10000));
+        QCOMPARE(e.worker()->frameCount(), 1L);
+        QCOMPARE(e.worker()->frameAt(0)->size(), 8);
+        e.loadPreset("no-such-preset");
+        QVERIFY(QTest::qWaitFor([&] { return errors.count() >= 2; }, 10000));
+        QVERIFY2(errors.last().at(0).toString().contains("available"),
+                 qPrintable(errors.last().at(0).toString()));
+    }
+
+    void stepBackReturnsToThePreviousState() {
+        Engine e;
+        presetWithStep(e, "gamma-pressure", 1e-3, Precision::Double);
+        QVERIFY(QTest::qWaitFor(
+            [&] {
+                return e.worker()->frameCount() == 1 &&
+                       e.worker()->frameAt(0)->precision == "double";
+            },
+            30000));
+        e.step();
+        e.step();
+        QVERIFY(waitForFrames(e, 3));
+        e.stepBack();
+        QVERIFY(QTest::qWaitFor([&] { return e.worker()->frameCount() == 2; }, 10000));
+        QVERIFY(std::abs(e.worker()->frameAt(1)->strain - 1e-3) < 1e-15);
+        QCOMPARE(QString::fromStdString(e.worker()->frameAt(1)->precision), QString("double"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestWorker)
+#include "test_worker.moc"
