@@ -16,11 +16,14 @@ add_compile_options(-Wall -Wextra)
 # it from the start (see DESIGN.md section 5 for the Debian 12 packages).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGLWidgets Concurrent Test)
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore RenderingOpenGL2)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGLWidgets Concurrent Test Charts Svg)
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType
+  InteractionStyle)
 find_package(benchmark QUIET)
 
 add_subdirectory(core)
+add_subdirectory(widgets)
 add_subdirectory(app)
 
 include(CTest)

@@ -29,12 +29,14 @@ namespace {
 
 // A rattler in contact steps along the positive-stiffness directions of its few contacts, with
 // its neighbours held.
+// `rattlers` says who the rattlers are; `now` holds the current contacts.
 template <class Real>
-void addRattlerSteps(const Packing<Real>& p, const ContactNetwork<Real>& network,
-                     const Vector<Real>& f, Vector<Real>& step) {
+void addRattlerSteps(const Packing<Real>& p, const ContactNetwork<Real>& rattlers,
+                     const ContactNetwork<Real>& now, const Vector<Real>& f, Vector<Real>& step) {
+    const ContactNetwork<Real>& network = rattlers;
     std::vector<Mat2<Real>> K(p.size(), Mat2<Real>::Zero());
     const PowerLawRepulsion<Real> v(p.alpha);
-    for (const auto& c : network.contacts()) {
+    for (const auto& c : now.contacts()) {
         const Mat2<Real> k = contactStiffness(c, v.evaluate(c.r, c.sigma));
         K[c.pair.i] += k;
         K[c.pair.j] += k;
@@ -82,8 +84,7 @@ MinimizationReport NewtonPolish<Real>::run(Packing<Real>& p, Interaction<Real>& 
         const ContactNetwork<Real> network(p.size(), interaction.contacts(p));
         // The backbone solve uses the backbone's own forces: every rattler steps out of its
         // contacts, so the backbone must not lean on them.
-        Vector<Real> fAll, fBackbone;
-        forcesOf(network.contacts(), p.alpha, p.size(), fAll);
+        Vector<Real> fBackbone;
         forcesOf(network.backbone(), p.alpha, p.size(), fBackbone);
         const LinearResponse<Real> response(p, network, ensemble_);
         if (!response.stable()) {
@@ -96,8 +97,7 @@ MinimizationReport NewtonPolish<Real>::run(Packing<Real>& p, Interaction<Real>& 
             ensemble_ == Ensemble::FixedPressure
                 ? virialPressure(network.contacts(), p.alpha, A) - Real(targetPressure_)
                 : Real(0);
-        Vector<Real> step = response.solve(fBackbone, pressureExcess, &boxStep);
-        addRattlerSteps(p, network, fAll, step);
+        const Vector<Real> step = response.solve(fBackbone, pressureExcess, &boxStep);
         ++rep.newtonSteps;
         const Packing<Real> start = p;
         const Real startMeasure = current;
@@ -108,6 +108,15 @@ MinimizationReport NewtonPolish<Real>::run(Packing<Real>& p, Interaction<Real>& 
             if (boxStep != Real(0))
                 applyAffineStrain(p, Strain::Compression, scale * boxStep);
             p.positions += scale * step;
+            // Rattlers step after the backbone has moved: a backbone disk may have moved into
+            // one of them. Two passes, since a rattler can touch two disks.
+            for (int pass = 0; pass < 2; ++pass) {
+                Vector<Real> f, moved = Vector<Real>::Zero(p.positions.size());
+                const ContactNetwork<Real> now(p.size(), interaction.contacts(p));
+                forcesOf(now.contacts(), p.alpha, p.size(), f);
+                addRattlerSteps(p, network, now, f, moved);
+                p.positions += moved;
+            }
             Real e = 0;
             const Real trial =
                 gradientMeasure(p, interaction.contacts(p), ensemble_, targetPressure_, &e);

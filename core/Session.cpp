@@ -1,5 +1,6 @@
 #include "Session.hpp"
 #include "Error.hpp"
+#include "io/TrajectoryFile.hpp"
 #include <deque>
 
 namespace jamscope {
@@ -61,6 +62,15 @@ public:
         };
         const RunResult<Real> result = runStrain(protocol_, run, cb);
         return result.cancelled ? "cancelled" : result.stopReason;
+    }
+
+    void saveTrajectory(const std::string& path) const override {
+        RunResult<Real> run;
+        for (const Entry& e : history_) {
+            run.states.push_back(e.state);
+            run.records.push_back(e.record);
+        }
+        writeTrajectory(path, settings_.spec, run);
     }
 
     bool back() override {

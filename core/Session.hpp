@@ -45,6 +45,8 @@ public:
     virtual void reset() = 0;
     /// The current state, in extended precision (for saving, or for a change of precision).
     virtual Packing<long double> state() const = 0;
+    /// Writes the states in memory (up to the current one) as an H5MD trajectory, atomically.
+    virtual void saveTrajectory(const std::string& path) const = 0;
 };
 
 } // namespace jamscope

@@ -59,4 +59,9 @@ void Engine::savePacking(const QString& path) {
         worker_, [w = worker_, path] { w->savePacking(path); }, Qt::QueuedConnection);
 }
 
+void Engine::saveSession(const QString& path) {
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_, path] { w->saveSession(path); }, Qt::QueuedConnection);
+}
+
 } // namespace jamscope

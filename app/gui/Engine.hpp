@@ -27,6 +27,7 @@ public:
     void reverse();
     void reset();
     void savePacking(const QString& path);
+    void saveSession(const QString& path);
 
 private:
     QThread thread_;

@@ -218,3 +218,16 @@ void EngineWorker::savePacking(const QString& path) {
 }
 
 } // namespace jamscope
+
+namespace jamscope {
+
+void EngineWorker::saveSession(const QString& path) {
+    if (!session_)
+        return;
+    guarded("Save session", [&] {
+        session_->saveTrajectory(path.toStdString());
+        emit message(QStringLiteral("Saved the session to %1").arg(path));
+    });
+}
+
+} // namespace jamscope

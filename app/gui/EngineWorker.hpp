@@ -57,6 +57,7 @@ public slots:
     void reverse();
     void reset();
     void savePacking(const QString& path);
+    void saveSession(const QString& path);
 
 signals:
     void frameReady();

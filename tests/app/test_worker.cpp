@@ -2,7 +2,9 @@
 // minimization; commands during a run are honoured in order; destroying the engine mid-run shuts
 // the thread down cleanly; bad input becomes an error message and the last good state stays.
 #include "Engine.hpp"
+#include "io/TrajectoryFile.hpp"
 #include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QtTest>
 #include <chrono>
 
@@ -130,6 +132,25 @@ private slots:
         QVERIFY(QTest::qWaitFor([&] { return errors.count() >= 2; }, 10000));
         QVERIFY2(errors.last().at(0).toString().contains("available"),
                  qPrintable(errors.last().at(0).toString()));
+    }
+
+    // Save session: the states so far as an H5MD trajectory, frame for frame.
+    void saveSessionWritesTheTrajectory() {
+        Engine e;
+        presetWithStep(e, "gamma-pressure", 1e-3);
+        QVERIFY(waitForFrames(e, 1));
+        e.run(0.005);
+        QVERIFY(waitForFrames(e, 6));
+        QVERIFY(QTest::qWaitFor([&] { return !e.worker()->running(); }, 60000));
+        QTemporaryDir dir;
+        const QString path = dir.filePath("session.h5");
+        QSignalSpy messages(e.worker(), &EngineWorker::message);
+        e.saveSession(path);
+        QVERIFY(QTest::qWaitFor([&] { return QFile::exists(path); }, 10000));
+        QVERIFY(QTest::qWaitFor([&] { return messages.count() > 0; }, 5000));
+        const auto t = readTrajectory<long double>(path.toStdString());
+        QCOMPARE(long(t.frames.size()), e.worker()->frameCount());
+        QVERIFY(std::abs(t.observables.back().strain - 0.005) < 1e-12);
     }
 
     void stepBackReturnsToThePreviousState() {

@@ -1,0 +1,378 @@
+#include "MainWindow.hpp"
+#include "ControlPanel.hpp"
+#include "EventTable.hpp"
+#include "NewPackingDialog.hpp"
+#include "PackingView.hpp"
+#include "PlotPanel.hpp"
+#include "Preset.hpp"
+#include "StatusPanel.hpp"
+#include "Timeline.hpp"
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QKeySequence>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTextBrowser>
+#include <QToolBar>
+#include <QVBoxLayout>
+#include <cmath>
+
+namespace jamscope {
+
+namespace {
+QDockWidget* dock(QMainWindow* w, const QString& title, const QString& name, QWidget* content,
+                  Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, w);
+    d->setObjectName(name);
+    d->setWidget(content);
+    w->addDockWidget(area, d);
+    return d;
+}
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+    setWindowTitle(tr("Jamscope"));
+    setAcceptDrops(true);
+    view_ = new PackingView(this);
+    setCentralWidget(view_);
+
+    controls_ = new ControlPanel(this);
+    selection_ = new QLabel(tr("Click a disk or a contact to inspect it."), this);
+    selection_->setWordWrap(true);
+    selection_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    status_ = new StatusPanel(this);
+    auto* left = new QWidget(this);
+    auto* leftLayout = new QVBoxLayout(left);
+    leftLayout->addWidget(controls_);
+    leftLayout->addWidget(status_);
+    leftLayout->addWidget(selection_);
+    leftLayout->addStretch(1);
+    QDockWidget* controlsDock =
+        dock(this, tr("Controls"), "controls", left, Qt::LeftDockWidgetArea);
+
+    plots_ = new PlotPanel(this);
+    plots_->setMinimumWidth(420);
+    QDockWidget* plotsDock = dock(this, tr("Plots"), "plots", plots_, Qt::RightDockWidgetArea);
+    guide_ = new QTextBrowser(this);
+    QDockWidget* guideDock = dock(this, tr("Guide"), "guide", guide_, Qt::RightDockWidgetArea);
+
+    events_ = new EventTable(this);
+    timeline_ = new Timeline(this);
+    auto* bottom = new QWidget(this);
+    auto* bottomLayout = new QVBoxLayout(bottom);
+    bottomLayout->addWidget(timeline_);
+    bottomLayout->addWidget(events_);
+    QDockWidget* eventsDock =
+        dock(this, tr("Events and timeline"), "events", bottom, Qt::BottomDockWidgetArea);
+    // Default proportions: the view in the middle, plots a third of the width, the events low.
+    resizeDocks({controlsDock, plotsDock}, {300, 520}, Qt::Horizontal);
+    resizeDocks({plotsDock, guideDock}, {620, 200}, Qt::Vertical);
+    resizeDocks({eventsDock}, {170}, Qt::Vertical);
+    statusBar()->showMessage(tr("Ready"));
+
+    buildMenus();
+
+    EngineWorker* w = engine_.worker();
+    connect(w, &EngineWorker::frameReady, this, &MainWindow::onFrameReady, Qt::QueuedConnection);
+    connect(w, &EngineWorker::sessionStarted, this, &MainWindow::onSessionStarted,
+            Qt::QueuedConnection);
+    connect(w, &EngineWorker::errorOccurred, this, &MainWindow::error, Qt::QueuedConnection);
+    connect(
+        w, &EngineWorker::message, this,
+        [this](const QString& m) { statusBar()->showMessage(m, 5000); }, Qt::QueuedConnection);
+    connect(
+        w, &EngineWorker::presetLoaded, this,
+        [this](const QString&, const SessionSettings& s) { controls_->setSettings(s); },
+        Qt::QueuedConnection);
+    connect(controls_, &ControlPanel::settingsChanged, this, &MainWindow::applySettings);
+    connect(controls_, &ControlPanel::displayChanged, this, &MainWindow::applyDisplay);
+    connect(timeline_, &Timeline::scrubbed, this, [this](long index) {
+        following_ = index >= engine_.worker()->frameCount() - 1;
+        display(engine_.worker()->frameAt(index));
+    });
+    connect(events_, &EventTable::eventSelected, this,
+            [this](int, long before, long after) { showEventAt(before, after); });
+    connect(view_, &PackingView::diskPicked, this, &MainWindow::inspectDisk);
+    connect(view_, &PackingView::contactPicked, this, &MainWindow::inspectContact);
+
+    QSettings settings;
+    restoreGeometry(settings.value("window/geometry").toByteArray());
+    restoreState(settings.value("window/state").toByteArray());
+    applySettings();
+    applyDisplay();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildMenus() {
+    auto add = [this](QMenu* menu, const QString& text, const QKeySequence& key, auto slot) {
+        QAction* a = menu->addAction(text);
+        a->setShortcut(key);
+        connect(a, &QAction::triggered, this, slot);
+        return a;
+    };
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    add(file, tr("&New packing..."), QKeySequence::New, [this] { newPacking(); });
+    add(file, tr("&Open..."), QKeySequence::Open, [this] {
+        QSettings s;
+        const QString path =
+            QFileDialog::getOpenFileName(this, tr("Open packing"), s.value("lastFolder").toString(),
+                                         tr("Packings (*.h5 *.h5md *.hdf5 *.xyz *.extxyz)"));
+        if (!path.isEmpty())
+            openFile(path);
+    });
+    add(file, tr("&Save state..."), QKeySequence::Save, [this] {
+        QSettings s;
+        const QString path =
+            QFileDialog::getSaveFileName(this, tr("Save state"), s.value("lastFolder").toString(),
+                                         tr("H5MD (*.h5);;Extended XYZ (*.xyz)"));
+        if (!path.isEmpty())
+            engine_.savePacking(path);
+    });
+    add(file, tr("Save session..."), QKeySequence(tr("Ctrl+Shift+S")), [this] {
+        QSettings s;
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save session (trajectory)"),
+                                                          s.value("lastFolder").toString(),
+                                                          tr("H5MD trajectory (*.h5)"));
+        if (!path.isEmpty())
+            engine_.saveSession(path);
+    });
+    add(file, tr("&Export plots..."), QKeySequence(tr("Ctrl+E")), [this] { exportPlots(); });
+    file->addSeparator();
+    add(file, tr("&Quit"), QKeySequence::Quit, [this] { close(); });
+
+    QMenu* run = menuBar()->addMenu(tr("&Run"));
+    QToolBar* bar = addToolBar(tr("Run"));
+    bar->setObjectName("runbar");
+    const auto both = [&](const QString& text, const QKeySequence& key, auto slot) {
+        QAction* a = add(run, text, key, slot);
+        bar->addAction(a);
+    };
+    both(tr("Step"), QKeySequence(Qt::Key_Right), [this] { engine_.step(); });
+    both(tr("Run"), QKeySequence(Qt::Key_R), [this] { engine_.run(); });
+    both(tr("Pause"), QKeySequence(Qt::Key_Space), [this] { engine_.pause(); });
+    both(tr("Step back"), QKeySequence(Qt::Key_Left), [this] { engine_.stepBack(); });
+    both(tr("Reverse"), QKeySequence(Qt::Key_V), [this] { engine_.reverse(); });
+    both(tr("Reset"), QKeySequence(tr("Ctrl+R")), [this] { engine_.reset(); });
+
+    QMenu* presets = menuBar()->addMenu(tr("&Presets"));
+    for (const auto& name : presetNames()) {
+        const Preset p = loadPreset(name);
+        QAction* a = presets->addAction(QString::fromStdString(p.title));
+        a->setToolTip(QString::fromStdString(p.description));
+        const QString n = QString::fromStdString(name);
+        connect(a, &QAction::triggered, this, [this, n] { openPreset(n); });
+    }
+    QMenu* demos = menuBar()->addMenu(tr("&Demos"));
+    for (const Demo& d : {pointChangeDemo(), jumpChangeDemo()}) {
+        QAction* a = demos->addAction(d.title);
+        connect(a, &QAction::triggered, this, [this, d] { startDemo(d); });
+    }
+    QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
+    add(viewMenu, tr("&Fit"), QKeySequence(Qt::Key_F), [this] { view_->fitView(); });
+}
+
+void MainWindow::openPreset(const QString& name) {
+    demo_.reset();
+    engine_.loadPreset(name);
+    try {
+        const Preset p = loadPreset(name.toStdString());
+        guide_->setHtml(QStringLiteral("<h3>%1</h3><p>%2</p><p><i>Paper figure: %3</i></p>")
+                            .arg(QString::fromStdString(p.title).toHtmlEscaped(),
+                                 QString::fromStdString(p.description).toHtmlEscaped(),
+                                 QString::fromStdString(p.figure)));
+    } catch (const std::exception& e) {
+        error(QString::fromStdString(e.what()));
+    }
+}
+
+void MainWindow::openFile(const QString& path) {
+    demo_.reset();
+    QSettings().setValue("lastFolder", QFileInfo(path).absolutePath());
+    engine_.loadPacking(path);
+}
+
+void MainWindow::startDemo(const Demo& demo) {
+    engine_.loadPreset(demo.preset);
+    demo_ = demo;
+    guide_->setHtml(tr("<h3>%1</h3><p>Straining step by step up to the first contact "
+                       "change...</p>")
+                        .arg(demo.title));
+}
+
+void MainWindow::onSessionStarted(const QString& title) {
+    plots_->clear();
+    events_->clear();
+    timeline_->setFrameCount(0);
+    timeline_->clearEventMarks();
+    appended_ = -1;
+    following_ = true;
+    setWindowTitle(tr("Jamscope - %1").arg(title));
+}
+
+void MainWindow::onFrameReady() {
+    const FramePtr latest = engine_.worker()->takeLatestFrame();
+    if (!latest)
+        return;
+    EngineWorker* w = engine_.worker();
+    // Frames coalesce: add every frame since the last one seen to the plots and tables.
+    if (latest->index <= appended_) { // a step back cut the history
+        plots_->setFrames(w->frames());
+        appended_ = latest->index;
+    }
+    for (long i = appended_ + 1; i <= latest->index; ++i) {
+        const FramePtr f = w->frameAt(i);
+        if (!f)
+            continue;
+        plots_->appendFrame(f);
+        if (!f->events.empty()) {
+            events_->addEvents(f->events, i);
+            for (const auto& e : f->events)
+                timeline_->addEventMarks(i, e.type);
+        }
+    }
+    appended_ = latest->index;
+    timeline_->setFrameCount(latest->index + 1);
+    if (following_) {
+        timeline_->setCurrent(latest->index);
+        display(latest);
+    }
+    if (demo_) {
+        if (!latest->events.empty() && latest->index > 0) {
+            guide_->setHtml(demo_->explanation);
+            demo_.reset();
+            showEventAt(latest->index - 1, latest->index);
+        } else if (!engine_.worker()->running()) {
+            engine_.step();
+        }
+    }
+}
+
+void MainWindow::display(const FramePtr& frame, const FramePtr& overlay) {
+    if (!frame)
+        return;
+    shown_ = frame;
+    view_->setFrame(frame);
+    view_->setOverlay(overlay);
+    status_->setFrame(frame);
+    plots_->setCurrentStrain(frame->strain);
+}
+
+void MainWindow::showEventAt(long before, long after) {
+    const FramePtr a = engine_.worker()->frameAt(before), b = engine_.worker()->frameAt(after);
+    if (!b)
+        return;
+    following_ = after >= engine_.worker()->frameCount() - 1;
+    timeline_->setCurrent(after);
+    display(b, a);
+}
+
+void MainWindow::applySettings() {
+    engine_.configure(controls_->settings(), controls_->precision());
+}
+
+void MainWindow::applyDisplay() {
+    controls_->saveDisplay();
+    view_->setColoring(controls_->coloring());
+    view_->setShowContacts(controls_->showContacts());
+    view_->setShowMotion(controls_->showMotion());
+    view_->setShowImages(controls_->showImages());
+}
+
+void MainWindow::error(const QString& text) {
+    errors_ << text;
+    if (headless_)
+        return;
+    QMessageBox::warning(this, tr("Jamscope"), text);
+}
+
+void MainWindow::newPacking() {
+    NewPackingDialog dialog(this);
+    if (dialog.exec() == QDialog::Accepted)
+        engine_.generate(dialog.request());
+}
+
+void MainWindow::exportPlots() {
+    QSettings s;
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export plots"), s.value("lastFolder").toString(),
+                                     tr("PNG (*.png);;SVG (*.svg);;CSV (*.csv)"));
+    if (path.isEmpty())
+        return;
+    const bool ok = path.endsWith(".svg", Qt::CaseInsensitive) ? plots_->exportSvg(path)
+                    : path.endsWith(".csv", Qt::CaseInsensitive)
+                        ? plots_->exportCsv(path)
+                        : plots_->exportPng(path, {1600, 1200});
+    if (!ok)
+        error(tr("Could not export the plots to %1").arg(path));
+}
+
+void MainWindow::inspectDisk(int i) {
+    if (!shown_ || i < 0 || i >= shown_->size())
+        return;
+    QStringList touching;
+    double forces = 0;
+    for (const auto& c : shown_->contacts)
+        if (c.i == i || c.j == i) {
+            touching << QString::number(c.i == i ? c.j : c.i);
+            forces += c.force;
+        }
+    selection_->setText(tr("<b>Disk %1</b>%2<br>diameter %3 (delta %4)<br>position (%5, %6)<br>"
+                           "%7 contacts: %8<br>sum of contact forces %9<br>pressure %10")
+                            .arg(i)
+                            .arg(shown_->rattler[i] ? tr(" (rattler)") : QString())
+                            .arg(shown_->diameter[i], 0, 'g', 8)
+                            .arg(shown_->delta[i], 0, 'g', 6)
+                            .arg(shown_->x[i], 0, 'g', 8)
+                            .arg(shown_->y[i], 0, 'g', 8)
+                            .arg(shown_->contactNumber[i])
+                            .arg(touching.join(", "))
+                            .arg(forces, 0, 'g', 6)
+                            .arg(shown_->diskPressure[i], 0, 'g', 6));
+}
+
+void MainWindow::inspectContact(int k) {
+    if (!shown_ || k < 0 || k >= static_cast<int>(shown_->contacts.size()))
+        return;
+    const FrameContact& c = shown_->contacts[k];
+    selection_->setText(tr("<b>Contact %1-%2</b> (image %3, %4)%5<br>force %6<br>overlap "
+                           "1 - r/sigma = %7<br>distance %8")
+                            .arg(c.i)
+                            .arg(c.j)
+                            .arg(c.n1)
+                            .arg(c.n2)
+                            .arg(c.backbone ? QString() : tr(" (rattler)"))
+                            .arg(c.force, 0, 'g', 8)
+                            .arg(c.overlap, 0, 'g', 8)
+                            .arg(std::hypot(c.dx, c.dy), 0, 'g', 10));
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+    QSettings s;
+    s.setValue("window/geometry", saveGeometry());
+    s.setValue("window/state", saveState());
+    engine_.pause();
+    QMainWindow::closeEvent(e);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+    if (e->mimeData()->hasUrls())
+        e->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+    const auto urls = e->mimeData()->urls();
+    if (!urls.isEmpty() && urls.first().isLocalFile())
+        openFile(urls.first().toLocalFile());
+}
+
+} // namespace jamscope

@@ -1,0 +1,82 @@
+#pragma once
+// The Jamscope window: the packing view in the centre, controls on the left, live plots and the
+// guide on the right, the events table and the timeline below, the status at the bottom. The window
+// never runs physics: it sends commands to the engine thread and draws the frames it receives.
+#include "DemoGuide.hpp"
+#include "Engine.hpp"
+#include <QMainWindow>
+#include <optional>
+
+class QTextBrowser;
+class QLabel;
+
+namespace jamscope {
+
+class ControlPanel;
+class EventTable;
+class PackingView;
+class PlotPanel;
+class StatusPanel;
+class Timeline;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    Engine& engine() { return engine_; }
+    PackingView* packingView() const { return view_; }
+    PlotPanel* plots() const { return plots_; }
+    EventTable* events() const { return events_; }
+    Timeline* timeline() const { return timeline_; }
+    StatusPanel* status() const { return status_; }
+    ControlPanel* controls() const { return controls_; }
+    /// The frame on display (the latest, or the one scrubbed to).
+    FramePtr shownFrame() const { return shown_; }
+    /// Errors are shown as dialogs, or (headless) collected here and printed.
+    void setHeadless(bool headless) { headless_ = headless; }
+    QStringList errors() const { return errors_; }
+
+public slots:
+    void openPreset(const QString& name);
+    void openFile(const QString& path);
+    void startDemo(const jamscope::Demo& demo);
+
+protected:
+    void closeEvent(QCloseEvent* e) override;
+    void dragEnterEvent(QDragEnterEvent* e) override;
+    void dropEvent(QDropEvent* e) override;
+
+private:
+    void buildMenus();
+    void onFrameReady();
+    void onSessionStarted(const QString& title);
+    void display(const FramePtr& frame, const FramePtr& overlay = {});
+    void showEventAt(long frameBefore, long frameAfter);
+    void applySettings();
+    void applyDisplay();
+    void error(const QString& text);
+    void newPacking();
+    void exportPlots();
+    void inspectDisk(int index);
+    void inspectContact(int index);
+
+    Engine engine_;
+    PackingView* view_;
+    PlotPanel* plots_;
+    EventTable* events_;
+    Timeline* timeline_;
+    StatusPanel* status_;
+    ControlPanel* controls_;
+    QTextBrowser* guide_;
+    QLabel* selection_;
+    FramePtr shown_;
+    long appended_ = -1;       ///< last frame index added to the plots and tables
+    bool following_ = true;    ///< show the latest frame (false while scrubbed back)
+    std::optional<Demo> demo_; ///< a demo running up to its first change
+    bool headless_ = false;
+    QStringList errors_;
+};
+
+} // namespace jamscope

@@ -1,0 +1,14 @@
+# jamscope-bench: run time against the force balance reached, for the engine's force call, FIRE,
+# the Newton polish and the full minimization, in double and long double (docs/benchmarks.md).
+add_executable(jamscope-bench bench_engine.cpp)
+target_link_libraries(jamscope-bench PRIVATE jamscope_core benchmark::benchmark)
+
+# jamscope-bench-protocols: stepping strategies against the most refined run (docs/benchmarks.md).
+add_executable(jamscope-bench-protocols bench_protocols.cpp)
+target_link_libraries(jamscope-bench-protocols PRIVATE jamscope_core)
+
+# jamscope-bench-view: frames per second of the packing view (run under xvfb-run).
+if(TARGET jamscope_widgets)
+  add_executable(jamscope-bench-view bench_view.cpp)
+  target_link_libraries(jamscope-bench-view PRIVATE jamscope_widgets Qt6::Test)
+endif()

@@ -1,0 +1,125 @@
+// The window: choosing a protocol and pressing Step changes the strain shown; selecting an event
+// moves the timeline to it and overlays the states on either side; opening a corrupt file shows
+// an error and keeps the previous state; the demos stop at their change.
+#include "ControlPanel.hpp"
+#include "EventTable.hpp"
+#include "MainWindow.hpp"
+#include "PackingView.hpp"
+#include "StatusPanel.hpp"
+#include "Timeline.hpp"
+#include <QAction>
+#include <QComboBox>
+#include <QMenuBar>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace jamscope;
+
+namespace {
+
+bool waitForFrame(MainWindow& w, long index, int ms = 60000) {
+    return QTest::qWaitFor([&] { return w.shownFrame() && w.shownFrame()->index >= index; }, ms);
+}
+
+QAction* action(MainWindow& w, const QString& text) {
+    for (QAction* a : w.findChildren<QAction*>())
+        if (a->text() == text)
+            return a;
+    return nullptr;
+}
+
+} // namespace
+
+class TestMainWindow : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void stepChangesTheStrainShown() {
+        MainWindow w;
+        w.setHeadless(true);
+        w.show();
+        w.openPreset("crystal");
+        QVERIFY(waitForFrame(w, 0));
+        QVERIFY(w.shownFrame()->protocol == Protocol::Polydispersity);
+        // Choose simple shear in the controls, then Step.
+        auto* protocol = w.controls()->findChildren<QComboBox*>().first();
+        protocol->setCurrentIndex(protocol->findData(int(Protocol::Shear)));
+        QVERIFY(
+            QTest::qWaitFor([&] { return w.shownFrame()->protocol == Protocol::Shear; }, 30000));
+        const double before = w.shownFrame()->strain;
+        const long index = w.shownFrame()->index;
+        action(w, "Step")->trigger();
+        QVERIFY(waitForFrame(w, index + 1));
+        QVERIFY(w.shownFrame()->strain > before);
+        QCOMPARE(w.shownFrame()->strainName, std::string("gamma"));
+        QVERIFY(w.errors().isEmpty());
+    }
+
+    void selectingAnEventMovesTheTimeline() {
+        MainWindow w;
+        w.setHeadless(true);
+        w.show();
+        w.openPreset("gamma-pressure");
+        QVERIFY(waitForFrame(w, 0));
+        w.engine().run(0.006); // through the jump near 0.0039
+        QVERIFY(QTest::qWaitFor([&] { return w.events()->model()->rowCount() >= 1; }, 60000));
+        QVERIFY(QTest::qWaitFor([&] { return !w.engine().worker()->running(); }, 60000));
+        QVERIFY(waitForFrame(w, 60));
+        w.events()->selectRow(0);
+        QVERIFY(QTest::qWaitFor([&] { return w.shownFrame()->index < 60; }, 5000));
+        const long after = w.shownFrame()->index;
+        QVERIFY(!w.shownFrame()->events.empty());
+        QCOMPARE(w.timeline()->current(), after);
+        QVERIFY(std::abs(w.shownFrame()->events[0].strain - 0.0038878) < 1e-6);
+    }
+
+    void corruptFileKeepsThePreviousState() {
+        MainWindow w;
+        w.setHeadless(true);
+        w.show();
+        w.openPreset("point");
+        QVERIFY(waitForFrame(w, 0));
+        const FramePtr before = w.shownFrame();
+        QTemporaryDir dir;
+        const QString bad = dir.filePath("corrupt.h5");
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("this is not an HDF5 file");
+        f.close();
+        w.openFile(bad);
+        QVERIFY(QTest::qWaitFor([&] { return !w.errors().isEmpty(); }, 10000));
+        QVERIFY(w.errors().last().contains("corrupt.h5"));
+        QTest::qWait(200);
+        QCOMPARE(w.shownFrame(), before);
+        QCOMPARE(w.shownFrame()->size(), 8);
+    }
+
+    void pointDemoStopsAtItsChange() {
+        MainWindow w;
+        w.setHeadless(true);
+        w.show();
+        w.startDemo(pointChangeDemo());
+        QVERIFY(QTest::qWaitFor([&] { return w.shownFrame() && !w.shownFrame()->events.empty(); },
+                                120000));
+        const ContactChange& e = w.shownFrame()->events.front();
+        QVERIFY(e.type == ChangeType::Point);
+        QCOMPARE(int(e.added.size()), 1);
+        QVERIFY(std::abs(e.strain - 0.7267049) < 1e-6);
+        QTest::qWait(300); // the demo stays paused
+        QVERIFY(!w.engine().worker()->running());
+        QCOMPARE(w.shownFrame()->index, w.engine().worker()->frameCount() - 1);
+    }
+};
+
+int main(int argc, char** argv) {
+    QSurfaceFormat format = QSurfaceFormat::defaultFormat();
+    format.setVersion(3, 2);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    QSurfaceFormat::setDefaultFormat(format);
+    QApplication app(argc, argv);
+    TestMainWindow t;
+    return QTest::qExec(&t, argc, argv);
+}
+#include "test_mainwindow.moc"

@@ -1,0 +1,2 @@
+jamscope_add_gui_test(test_packing_view test_packing_view.cpp)
+jamscope_add_gui_test(test_plots test_plots.cpp)
