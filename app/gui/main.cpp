@@ -101,7 +101,15 @@ int main(int argc, char** argv) {
         }
         if (window.shownFrame() == nullptr || window.shownFrame()->index + 1 < frames)
             return; // let the window draw the latest frame first
-        const QImage image = window.grab().toImage();
+        QImage image = window.grab().toImage();
+        const QSize wanted(wh[0].toInt(), wh[1].toInt());
+        if (image.size() != wanted) {
+            // The window's layout has a minimum size larger than asked for.
+            std::cerr << "jamscope: the window needs at least " << image.width() << "x"
+                      << image.height() << "; the screenshot is scaled to " << wanted.width() << "x"
+                      << wanted.height() << '\n';
+            image = image.scaled(wanted, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
+        }
         if (image.isNull() || !image.save(parser.value(shot)))
             return fail("could not write " + parser.value(shot));
         app.quit();

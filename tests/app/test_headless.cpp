@@ -1,0 +1,68 @@
+// jamscope's headless mode: --screenshot renders the main window to a file and exits 0, and any
+// failure (a bad preset, bad arguments, an unwritable file) exits non-zero with a message.
+#include <QImage>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+namespace {
+
+struct Run {
+    int code = -1;
+    QString err;
+};
+
+Run app(const QStringList& args) {
+    QProcess p;
+    p.start(QStringLiteral(JAMSCOPE_APP), args);
+    if (!p.waitForFinished(300000))
+        qFatal("jamscope did not finish");
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
+            QString::fromUtf8(p.readAllStandardError())};
+}
+
+} // namespace
+
+class TestHeadless : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir;
+
+private slots:
+    void screenshotOfAPreset() {
+        const QString png = dir.filePath("crystal.png");
+        const Run r =
+            app({"--preset", "crystal", "--steps", "3", "--screenshot", png, "--size", "900x640"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QImage image(png);
+        QCOMPARE(image.size(), QSize(900, 640));
+        // Not blank: the disks' colour covers a good part of the view.
+        int disk = 0;
+        for (int y = 0; y < image.height(); y += 2)
+            for (int x = 0; x < image.width(); x += 2) {
+                const QColor c = image.pixelColor(x, y);
+                disk += c.red() > 200 && c.green() > 160 && c.green() < 220 && c.blue() < 160;
+            }
+        QVERIFY2(disk > 500,
+                 qPrintable(QString::number(disk))); // a blank or failed render has none
+    }
+
+    void demoStopsAtItsChange() {
+        const QString png = dir.filePath("jump.png");
+        const Run r = app({"--demo", "jump", "--screenshot", png, "--size", "800x600"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(QImage(png).size() == QSize(800, 600));
+    }
+
+    void failuresExitNonZero() {
+        QCOMPARE(app({"--preset", "no-such-preset", "--screenshot", dir.filePath("x.png")}).code,
+                 1);
+        QCOMPARE(app({"--steps", "-3", "--screenshot", dir.filePath("x.png")}).code, 2);
+        QCOMPARE(app({"--size", "10x10", "--screenshot", dir.filePath("x.png")}).code, 2);
+        const Run r = app({"--preset", "point", "--screenshot", dir.filePath("no/dir/x.png")});
+        QCOMPARE(r.code, 1);
+        QVERIFY(r.err.contains("could not write"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestHeadless)
+#include "test_headless.moc"
