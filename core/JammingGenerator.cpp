@@ -78,6 +78,7 @@ JammingResult<Real> generateJammed(const JammingSpec& spec,
     // final tolerance.
     MinimizerSettings coarse = spec.minimizer;
     coarse.tolerance = std::max(spec.minimizer.tolerance, 1e-9 * spec.n);
+    coarse.requireMinimum = false;
     JammingResult<Real> result;
     auto relax = [&](Packing<double>& q) {
         const MinimizationReport r = minimize(q, interaction, coarse);

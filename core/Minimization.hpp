@@ -55,6 +55,9 @@ struct MinimizerSettings {
     /// FIRE hands over to the Newton polish once sum_i |f_i| / N falls below this.
     double newtonSwitch = 1e-7;
     bool useNewton = true;
+    /// Check that a converged state is a minimum and leave it along its softest mode if it is a
+    /// saddle (quasistatic protocols need this; a compression to jamming does not).
+    bool requireMinimum = true;
     FireParameters fire;
     const std::atomic<bool>* cancel = nullptr;
 };

@@ -43,14 +43,18 @@ Real energyOf(Packing<Real>& p, Interaction<Real>& interaction, const MinimizerS
 // 1e-3 <sigma> along the softest mode, in the direction of lower energy, and returns true.
 template <class Real>
 bool leaveSaddle(Packing<Real>& p, Interaction<Real>& interaction, const MinimizerSettings& s) {
+    if (!s.requireMinimum)
+        return false;
     const ContactNetwork<Real> network(p.size(), interaction.contacts(p));
-    if (network.nonRattlerCount() == 0)
+    // An unjammed or hypostatic network is floppy by construction: that is not a saddle.
+    if (network.jamming() == Jamming::Unjammed)
         return false;
     const LinearResponse<Real> response(p, network, s.ensemble);
     if (response.stable())
         return false;
     Real box = 0, lambda = 0;
-    const Vector<Real> mode = response.softestMode(&box, &lambda);
+    // A dense eigen-solve: affordable up to about a thousand coordinates (N ~ 500).
+    const Vector<Real> mode = response.softestMode(&box, &lambda, 1000);
     if (mode.size() == 0)
         return false;
     const Real scale = Real(1e-3) * p.meanDiameter / mode.cwiseAbs().maxCoeff();
