@@ -1,6 +1,6 @@
 // jamscope-bench-protocols: run time of adaptive + refined stepping against uniform stepping at
 // several step sizes, and the error of the located event strains against the most refined run
-// (uniform steps of 1e-5, brackets of 1e-12). A small harness rather than Google Benchmark: each
+// (uniform steps of 1e-5, brackets of 1e-10; see docs/events.md for narrower brackets). A small harness rather than Google Benchmark: each
 // configuration is one deterministic run whose accuracy matters as much as its time.
 //
 // Usage: jamscope-bench-protocols [--quick]   (prints a Markdown table)
@@ -95,9 +95,9 @@ int main(int argc, char** argv) {
     std::printf("| system | stepping | run time (s) | minimizations | events found / reference | "
                 "max error of q* |\n|---|---|---|---|---|---|\n");
     for (const Case& c : cases) {
-        const Outcome ref = runOnce(c, 1e-5, false, 1e-12);
+        const Outcome ref = runOnce(c, 1e-5, false, 1e-10);
         std::printf(
-            "| %s | uniform 1e-5, refine 1e-12 (reference) | %.2f | %ld | %zu / %zu | - |\n",
+            "| %s | uniform 1e-5, refine 1e-10 (reference) | %.2f | %ld | %zu / %zu | - |\n",
             c.name.c_str(), ref.seconds, ref.minimizations, ref.events.size(), ref.events.size());
         struct Config {
             const char* label;
