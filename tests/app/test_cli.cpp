@@ -1,5 +1,6 @@
 // jamscope-cli end to end: the interface other tools rely on (DESIGN.md section 4). Each bad input
 // gives a clear message on stderr, a non-zero exit code and no output file.
+#include "ProcessRun.hpp"
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -8,19 +9,10 @@
 
 namespace {
 
-struct Run {
-    int code = -1;
-    QString out, err;
-};
+using Run = ProcessRun;
 
 Run cli(const QStringList& args) {
-    QProcess p;
-    p.start(QStringLiteral(JAMSCOPE_CLI), args);
-    if (!p.waitForFinished(300000))
-        qFatal("jamscope-cli did not finish");
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
-            QString::fromUtf8(p.readAllStandardOutput()),
-            QString::fromUtf8(p.readAllStandardError())};
+    return runProgram(QStringLiteral(JAMSCOPE_CLI), args);
 }
 
 QJsonObject json(const Run& r) {

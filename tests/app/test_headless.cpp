@@ -1,5 +1,6 @@
 // jamscope's headless mode: --screenshot renders the main window to a file and exits 0, and any
 // failure (a bad preset, bad arguments, an unwritable file) exits non-zero with a message.
+#include "ProcessRun.hpp"
 #include <QImage>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -7,18 +8,10 @@
 
 namespace {
 
-struct Run {
-    int code = -1;
-    QString err;
-};
+using Run = ProcessRun;
 
 Run app(const QStringList& args) {
-    QProcess p;
-    p.start(QStringLiteral(JAMSCOPE_APP), args);
-    if (!p.waitForFinished(300000))
-        qFatal("jamscope did not finish");
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
-            QString::fromUtf8(p.readAllStandardError())};
+    return runProgram(QStringLiteral(JAMSCOPE_APP), args);
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 // jamscope-cli strain end to end: presets, the events JSON other tools read, bad input, and
 // Ctrl-C keeping everything computed so far in a valid trajectory.
+#include "ProcessRun.hpp"
 #include "io/TrajectoryFile.hpp"
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -11,19 +12,10 @@
 
 namespace {
 
-struct Run {
-    int code = -1;
-    QString out, err;
-};
+using Run = ProcessRun;
 
 Run cli(const QStringList& args) {
-    QProcess p;
-    p.start(QStringLiteral(JAMSCOPE_CLI), args);
-    if (!p.waitForFinished(300000))
-        qFatal("jamscope-cli did not finish");
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
-            QString::fromUtf8(p.readAllStandardOutput()),
-            QString::fromUtf8(p.readAllStandardError())};
+    return runProgram(QStringLiteral(JAMSCOPE_CLI), args);
 }
 
 QJsonArray events(const QString& path) {
