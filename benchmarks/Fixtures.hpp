@@ -1,9 +1,9 @@
 #pragma once
 // Benchmark fixtures: a jammed packing per N (p = 1e-4, eta = 0.2, alpha = 2, fixed seed), made
-// once per process and cached, since generation at N = 4096 takes minutes. The long-double
-// fixture is the double one converted and polished again in long double. From it derive a
-// perturbed state (fixed-seed displacements, the same numbers in both types) and a FIRE state at
-// the Newton hand-over level sum_i |f_i| < 1e-7 N.
+// once per process and cached, since generation at N = 4096 takes a minute or more. The
+// long-double fixture is the double one converted and polished again in long double. From it
+// derive a perturbed state (fixed-seed displacements, the same numbers in both types) and FIRE
+// states at the Newton hand-over level sum_i |f_i| < 1e-7 N and at 1e-10 N.
 #include "FireMinimizer.hpp"
 #include "JammingGenerator.hpp"
 #include "Minimizer.hpp"
@@ -71,7 +71,7 @@ inline Packing<double> generated(int n) {
     spec.eta = 0.2;
     spec.alpha = 2;
     spec.seed = 1;
-    // Progress to stderr every 10 s: generation at N = 4096 takes minutes.
+    // Progress to stderr every 10 s: generation at N = 4096 takes a minute or more.
     auto last = std::chrono::steady_clock::now();
     const JammingResult<double> r = generateJammed<double>(spec, [&](const JammingProgress& g) {
         const auto now = std::chrono::steady_clock::now();
@@ -115,15 +115,27 @@ const Packing<Real>& perturbed(int n) {
     });
 }
 
+/// The perturbed state relaxed by FIRE to sum_i |f_i| < perDisk N.
+template <class Real>
+Packing<Real> relaxedByFire(int n, double perDisk, const char* what) {
+    Packing<Real> p = perturbed<Real>(n);
+    Interaction<Real> interaction;
+    logReport(what, n, FireMinimizer<Real>().run(p, interaction, perDisk * n, kMaxFireSteps));
+    return p;
+}
+
+/// At the Newton hand-over of minimize(), sum_i |f_i| < 1e-7 N.
 template <class Real>
 const Packing<Real>& fireState(int n) {
-    return cached<Real>("fire state", n, [n] {
-        Packing<Real> p = perturbed<Real>(n);
-        Interaction<Real> interaction;
-        logReport("FIRE to the hand-over", n,
-                  FireMinimizer<Real>().run(p, interaction, kHandOver * n, kMaxFireSteps));
-        return p;
-    });
+    return cached<Real>("fire state", n,
+                        [n] { return relaxedByFire<Real>(n, kHandOver, "FIRE to the hand-over"); });
+}
+
+/// Where the FIRE benchmark ends, sum_i |f_i| < 1e-10 N.
+template <class Real>
+const Packing<Real>& fireEnd(int n) {
+    return cached<Real>("FIRE end state", n,
+                        [n] { return relaxedByFire<Real>(n, kFireTolerance, "FIRE to 1e-10 N"); });
 }
 
 } // namespace jamscope::bench

@@ -67,11 +67,13 @@ void BM_Fire(benchmark::State& state) {
     });
 }
 
-/// The Newton polish alone from the FIRE state at sum_i |f_i| < 1e-7 N to 1e-14 or the floor.
-template <class Real>
+/// The Newton polish alone from a FIRE state at sum_i |f_i| < 1e-7 N (the hand-over of
+/// minimize(), or, with fromFireEnd, 1e-10 N) to 1e-14 or the floor.
+template <class Real, bool fromFireEnd>
 void BM_Newton(benchmark::State& state) {
     const MinimizerSettings s;
-    minimization(state, fireState<Real>(static_cast<int>(state.range(0))),
+    const int n = static_cast<int>(state.range(0));
+    minimization(state, fromFireEnd ? fireEnd<Real>(n) : fireState<Real>(n),
                  [&s](Packing<Real>& p, Interaction<Real>& i) {
                      return NewtonPolish<Real>().run(p, i, kPaperTolerance, s.maxNewtonSteps);
                  });
@@ -112,8 +114,10 @@ int main(int argc, char** argv) {
     sizes(RegisterBenchmark("forces+findPairs/long_double", BM_Forces<long double, true>), us);
     sizes(RegisterBenchmark("fire/double", BM_Fire<double>), ms);
     sizes(RegisterBenchmark("fire/long_double", BM_Fire<long double>), ms);
-    sizes(RegisterBenchmark("newton/double", BM_Newton<double>), ms);
-    sizes(RegisterBenchmark("newton/long_double", BM_Newton<long double>), ms);
+    sizes(RegisterBenchmark("newton/double", BM_Newton<double, false>), ms);
+    sizes(RegisterBenchmark("newton/long_double", BM_Newton<long double, false>), ms);
+    sizes(RegisterBenchmark("newton_from_1e-10N/double", BM_Newton<double, true>), ms);
+    sizes(RegisterBenchmark("newton_from_1e-10N/long_double", BM_Newton<long double, true>), ms);
     sizes(RegisterBenchmark("minimize/double", BM_Minimize<double>), ms);
     sizes(RegisterBenchmark("minimize/long_double", BM_Minimize<long double>), ms);
     sizes(RegisterBenchmark("floor/double", BM_Floor<double>), ms);
