@@ -48,7 +48,13 @@ double displacementExcess(const QuasistaticProtocol<Real>& protocol, const Packi
         return y;
     };
     const Vector<Real> u = centred(b.positions - carried.positions);
-    const Vector<Real> va = centred(Real(w) * ra.motion), vb = centred(Real(w) * rb.motion);
+    // A side without a stable Hessian has no motion field (NaN); its linear term is dropped, which
+    // changes u by O(w) and so cannot turn a point change into a jump.
+    auto rate = [&](const StateRecord<Real>& r) {
+        return r.motion.allFinite() ? Vector<Real>(Real(w) * r.motion)
+                                    : Vector<Real>(Vector<Real>::Zero(2 * n));
+    };
+    const Vector<Real> va = centred(rate(ra)), vb = centred(rate(rb));
     // Least squares in t for u = t va + (1 - t) vb, clamped to [0, 1].
     const Vector<Real> diff = va - vb;
     const Real dd = diff.squaredNorm();

@@ -37,6 +37,20 @@ Real energyOf(Packing<Real>& p, Interaction<Real>& interaction, const MinimizerS
     return e;
 }
 
+// Whether the backbone's contact forces are far above its residual net forces: sum_c |f_c| =
+// 2 A p / <sigma> (the virial, paper Sec. II E) against sum_i |f_i|. A state relaxed into
+// unjamming has both at the level of the tolerance; a stressed network has a ratio of 1e8 or more.
+template <class Real>
+bool carriesLoad(const Packing<Real>& p, const ContactNetwork<Real>& network) {
+    if (network.nonRattlerCount() == 0 || network.backbone().empty())
+        return false;
+    Vector<Real> f;
+    forcesOf(network.backbone(), p.alpha, p.size(), f);
+    const Real area = p.box.area();
+    const Real load = 2 * area * virialPressure(network.backbone(), p.alpha, area) / p.meanDiameter;
+    return load > Real(1e3) * forceBalance(f);
+}
+
 // A state in force balance need not be a minimum: at a saddle, or just past a saddle-node (where a
 // jump change starts), the forces can be below any tolerance while the Hessian (extended by the
 // box at fixed pressure) is not positive definite. If p is such a state, this displaces it by
@@ -46,8 +60,11 @@ bool leaveSaddle(Packing<Real>& p, Interaction<Real>& interaction, const Minimiz
     if (!s.requireMinimum)
         return false;
     const ContactNetwork<Real> network(p.size(), interaction.contacts(p));
-    // An unjammed or hypostatic network is floppy by construction: that is not a saddle.
-    if (network.jamming() == Jamming::Unjammed)
+    // An unjammed network is floppy by construction: that is not a saddle. A hypostatic backbone
+    // that still carries load is one: it balances only at the isolated strain where a contact has
+    // just opened and the rest must rearrange (a jump change starts there), and just past it the
+    // forces along its floppy mode are below any tolerance (the ghost of the vanished minimum).
+    if (network.jamming() == Jamming::Unjammed && !carriesLoad(p, network))
         return false;
     const LinearResponse<Real> response(p, network, s.ensemble);
     if (response.stable())

@@ -104,6 +104,39 @@ private slots:
         }
     }
 
+    // A jump change stays one jump however narrow the bracket. Within ~1e-11 past the fold the
+    // opened contact leaves a hypostatic backbone whose forces along the floppy mode are below the
+    // tolerance; unless the minimizer treats that balanced but loaded state as a saddle, the jump
+    // is reported as two point changes (a contact removed, then the rearrangement).
+    void jumpStaysOneEventAtAnyBracket() {
+        for (const Ensemble ensemble : {Ensemble::FixedPressure, Ensemble::FixedPhi}) {
+            const bool atPressure = ensemble == Ensemble::FixedPressure;
+            const double pressure = atPressure ? 1e-4 : 1e-3;
+            const double to = atPressure ? 0.0045 : 0.0052; // just past each fixture's jump
+            std::vector<ContactChange> jumps;
+            for (double width : {1e-9, 1e-12, 1e-14}) {
+                QuasistaticProtocol<Real> proto(
+                    fixtures::jammed(pressure),
+                    fixtures::spec(Protocol::Shear, ensemble, atPressure ? pressure : 0));
+                RunSettings run = fixtures::run(to, 1e-5);
+                run.refine = width;
+                const RunResult<Real> r = runStrain(proto, run);
+                QVERIFY2(r.stopReason.empty(), r.stopReason.c_str());
+                QCOMPARE(int(r.events.size()), 1);
+                const ContactChange& e = r.events.front();
+                QCOMPARE(name(e.type), QString("jump"));
+                QVERIFY(!e.added.empty() && !e.removed.empty());
+                QVERIFY(e.displacementExcess > 1e-3);
+                QVERIFY(e.bracketHigh - e.bracketLow <= width * (1 + 1e-6));
+                jumps.push_back(e);
+            }
+            for (const auto& e : jumps) {
+                QVERIFY(e.added == jumps.front().added && e.removed == jumps.front().removed);
+                QVERIFY(std::abs(e.strain - jumps.back().strain) < 1e-9);
+            }
+        }
+    }
+
     // The adaptive stepper finds the same events as a fine uniform run (same contacts, same type,
     // strains within the brackets) with far fewer minimizations.
     void adaptiveFindsTheSameEvents() {
