@@ -1,6 +1,6 @@
 // jamscope-bench-protocols: run time of adaptive + refined stepping against uniform stepping at
 // several step sizes, and the error of the located event strains against the most refined run
-// (uniform steps of 1e-5, brackets of 1e-10; see docs/events.md for narrower brackets). A small harness rather than Google Benchmark: each
+// (uniform steps of 1e-5, brackets of 1e-12). A small harness rather than Google Benchmark: each
 // configuration is one deterministic run whose accuracy matters as much as its time.
 //
 // Usage: jamscope-bench-protocols [--quick]   (prints a Markdown table)
@@ -95,27 +95,30 @@ int main(int argc, char** argv) {
     std::printf("| system | stepping | run time (s) | minimizations | events found / reference | "
                 "max error of q* |\n|---|---|---|---|---|---|\n");
     for (const Case& c : cases) {
-        const Outcome ref = runOnce(c, 1e-5, false, 1e-10);
+        const Outcome ref = runOnce(c, 1e-5, false, 1e-12);
         std::printf(
-            "| %s | uniform 1e-5, refine 1e-10 (reference) | %.2f | %ld | %zu / %zu | - |\n",
+            "| %s | uniform 1e-5, refine 1e-12 (reference) | %.2f | %ld | %zu / %zu | - |\n",
             c.name.c_str(), ref.seconds, ref.minimizations, ref.events.size(), ref.events.size());
         struct Config {
             const char* label;
             double step;
             bool adaptive;
+            double refine;
         };
-        std::vector<Config> configs{{"uniform 1e-3", 1e-3, false},
-                                    {"uniform 1e-4", 1e-4, false},
-                                    {"adaptive from 1e-4", 1e-4, true}};
+        std::vector<Config> configs{{"uniform 1e-3", 1e-3, false, 1e-9},
+                                    {"uniform 1e-4", 1e-4, false, 1e-9},
+                                    {"adaptive from 1e-4", 1e-4, true, 1e-9},
+                                    {"uniform 1e-3", 1e-3, false, 1e-12},
+                                    {"adaptive from 1e-4", 1e-4, true, 1e-12}};
         if (!quick)
-            configs.insert(configs.begin() + 2, Config{"uniform 1e-5", 1e-5, false});
+            configs.insert(configs.begin() + 2, Config{"uniform 1e-5", 1e-5, false, 1e-9});
         for (const Config& k : configs) {
-            const Outcome o = runOnce(c, k.step, k.adaptive, 1e-9);
+            const Outcome o = runOnce(c, k.step, k.adaptive, k.refine);
             int matched = 0;
             double worst = 0;
             compare(o, ref, matched, worst);
-            std::printf("| %s | %s, refine 1e-9 | %.2f | %ld | %d / %zu (of %zu found) | %.1e |\n",
-                        c.name.c_str(), k.label, o.seconds, o.minimizations, matched,
+            std::printf("| %s | %s, refine %.0e | %.2f | %ld | %d / %zu (of %zu found) | %.1e |\n",
+                        c.name.c_str(), k.label, k.refine, o.seconds, o.minimizations, matched,
                         ref.events.size(), o.events.size(), worst);
         }
     }
