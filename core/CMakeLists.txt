@@ -5,6 +5,7 @@ add_library(jamscope_core STATIC
   ContactNetwork.cpp
   FireMinimizer.cpp
   Frame.cpp
+  FrameHistory.cpp
   HexagonalCrystal.cpp
   Interaction.cpp
   JammingGenerator.cpp
@@ -24,8 +25,10 @@ add_library(jamscope_core STATIC
   io/AtomicFile.cpp
   io/EventsFile.cpp
   io/ExtendedXyzFile.cpp
+  io/FrameImage.cpp
   io/H5mdFile.cpp
   io/PackingFile.cpp
+  io/ScratchFile.cpp
   io/TrajectoryFile.cpp
 )
 target_include_directories(jamscope_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -3,6 +3,34 @@
 
 namespace jamscope {
 
+namespace {
+
+template <class T>
+std::size_t heapBytes(const std::vector<T>& v) {
+    return v.capacity() * sizeof(T);
+}
+
+std::size_t heapBytes(const std::string& s) {
+    // Short strings live inside the std::string itself; longer ones own capacity + 1 bytes.
+    return s.capacity() > std::string().capacity() ? s.capacity() + 1 : 0;
+}
+
+} // namespace
+
+std::size_t frameBytes(const Frame& f) {
+    // make_shared puts the frame and its control block (a vtable, two counters) in one block.
+    std::size_t bytes = sizeof(Frame) + sizeof(void*) + 2 * sizeof(int);
+    bytes += heapBytes(f.strainName) + heapBytes(f.precision);
+    for (const auto* v :
+         {&f.x, &f.y, &f.diameter, &f.delta, &f.diskPressure, &f.motionX, &f.motionY})
+        bytes += heapBytes(*v);
+    bytes += heapBytes(f.rattler) + heapBytes(f.contactNumber) + heapBytes(f.contacts);
+    bytes += heapBytes(f.events);
+    for (const ContactChange& e : f.events)
+        bytes += heapBytes(e.added) + heapBytes(e.removed);
+    return bytes;
+}
+
 template <class Real>
 Frame makeFrame(const QuasistaticProtocol<Real>& protocol, const Packing<Real>& p,
                 const StateRecord<Real>& r, long index, bool withMotion) {

@@ -4,6 +4,7 @@
 // for drawing, the engine keeps its own precision. Built by the engine thread, shared read-only.
 #include "ContactChange.hpp"
 #include "QuasistaticProtocol.hpp"
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -53,6 +54,11 @@ struct Frame {
 };
 
 using FramePtr = std::shared_ptr<const Frame>;
+
+/// An estimate of the heap a frame occupies: the struct, every vector's capacity (contacts and
+/// events included), strings longer than the small-string buffer and the shared_ptr's control
+/// block. Allocator overhead (about 16 bytes per allocation) is left out.
+std::size_t frameBytes(const Frame& frame);
 
 /// Builds the frame of a minimized state. The motion field is copied only if withMotion is set
 /// (what is hidden is not computed, nor copied).

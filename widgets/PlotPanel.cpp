@@ -221,6 +221,7 @@ void PlotPanel::addRow(const Frame& f) {
     const Row* prev = rows_.empty() ? nullptr : &rows_.back();
     for (const ContactChange& e : f.events) {
         Marker m;
+        m.frame = static_cast<long>(rows_.size());
         m.strain = e.strain;
         m.type = e.type;
         double t = 1;
@@ -373,6 +374,34 @@ void PlotPanel::setFrames(const std::vector<FramePtr>& frames) {
         first = false;
         addRow(*f);
     }
+    dirty_ = true;
+    flush();
+}
+
+void PlotPanel::truncate(long count) {
+    count = std::max(0L, count);
+    if (count >= frameCount())
+        return;
+    rows_.resize(static_cast<std::size_t>(count));
+    markers_.erase(std::remove_if(markers_.begin(), markers_.end(),
+                                  [&](const Marker& m) { return m.frame >= count; }),
+                   markers_.end());
+    xRange_ = Range();
+    yRange_.fill(Range());
+    for (const Row& row : rows_) {
+        xRange_.add(row[0]);
+        for (int c = 0; c < curveCount; ++c)
+            yRange_[curvePlot[c]].add(row[1 + c]);
+    }
+    for (auto& pm : marks_)
+        for (auto& m : pm)
+            m.clear();
+    for (const Marker& m : markers_)
+        for (int p = 0; p < plotCount; ++p)
+            marks_[p][typeIndex(m.type)].append(QPointF(m.strain, m.y[p]));
+    // Fewer rows may need a finer stride: the finest that keeps maxDrawnPoints.
+    stride_ = 1;
+    redrawAll();
     dirty_ = true;
     flush();
 }

@@ -50,6 +50,9 @@ public:
     void clear();
     /// Replaces the contents by these frames (after scrubbing or loading a session).
     void setFrames(const std::vector<FramePtr>& frames);
+    /// Keeps the first count frames and the markers of their events (after a step back cut the
+    /// session's history): the rest goes, and the decimation is recomputed for what is left.
+    void truncate(long count);
     /// Draws the cursor line at this strain on every plot.
     void setCurrentStrain(double strain);
     /// Hands the frames appended since the last flush to the charts now.
@@ -88,6 +91,7 @@ public:
 private:
     using Row = std::array<double, 1 + curveCount>; ///< strain, then each curve's value
     struct Marker {
+        long frame = 0; ///< the frame (row) whose step it happened in
         double strain = 0;
         ChangeType type = ChangeType::Point;
         std::array<double, plotCount> y{};

@@ -5,6 +5,7 @@
 #include <QMutexLocker>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace jamscope {
 
@@ -22,36 +23,67 @@ FramePtr EngineWorker::takeLatestFrame() {
     return latest_;
 }
 
-std::vector<FramePtr> EngineWorker::frames() const {
+long EngineWorker::takeHistoryCut() {
     QMutexLocker lock(&mutex_);
-    return history_;
+    return std::exchange(historyCut_, -1L);
 }
 
-FramePtr EngineWorker::frameAt(long index) const {
-    QMutexLocker lock(&mutex_);
-    if (index < 0 || index >= static_cast<long>(history_.size()))
+FramePtr EngineWorker::frameAt(long index) {
+    try {
+        return history_.at(index);
+    } catch (const IoError& e) {
+        if (!readReported_.exchange(true))
+            emit errorOccurred(
+                QStringLiteral("The session history: %1").arg(QString::fromStdString(e.what())));
         return {};
-    return history_[index];
+    }
 }
 
 long EngineWorker::frameCount() const {
-    QMutexLocker lock(&mutex_);
-    return static_cast<long>(history_.size());
+    return history_.size();
+}
+
+void EngineWorker::setHistorySpillFolder(const QString& folder) {
+    history_.setSpillFolder(folder.toStdString());
+}
+
+void EngineWorker::record(const FramePtr& frame) {
+    // After a step back the history is cut at the current frame before growing again.
+    if (frame->index < history_.size()) {
+        history_.truncate(frame->index);
+        QMutexLocker lock(&mutex_);
+        historyCut_ = historyCut_ < 0 ? frame->index : std::min(historyCut_, frame->index);
+    }
+    history_.append(frame);
+    if (!spillReported_.load()) {
+        const std::string why = history_.spillError();
+        if (!why.empty()) {
+            spillReported_.store(true);
+            emit errorOccurred(QStringLiteral("The session history could not be spilled to disk: "
+                                              "%1; it stays in memory")
+                                   .arg(QString::fromStdString(why)));
+        }
+    }
 }
 
 void EngineWorker::publish(const FramePtr& frame, bool appendToHistory) {
+    // The history first: the GUI reads every frame up to the latest one from it.
+    if (appendToHistory)
+        record(frame);
     {
         QMutexLocker lock(&mutex_);
         latest_ = frame;
-        if (appendToHistory) {
-            // After a step back the history is cut at the current frame before growing again.
-            if (!history_.empty() && frame->index <= history_.back()->index)
-                history_.resize(std::max<long>(0, frame->index));
-            history_.push_back(frame);
-        }
     }
     if (!framePending_.exchange(true))
         emit frameReady();
+}
+
+void EngineWorker::clearHistory() {
+    history_.clear();
+    spillReported_.store(false);
+    readReported_.store(false);
+    QMutexLocker lock(&mutex_);
+    historyCut_ = -1;
 }
 
 template <class F>
@@ -70,10 +102,7 @@ void EngineWorker::guarded(const char* what, F&& f) {
 void EngineWorker::start(const Packing<long double>& initial, const QString& title) {
     std::unique_ptr<Session> next = Session::create(precision_, initial, settings_);
     session_ = std::move(next);
-    {
-        QMutexLocker lock(&mutex_);
-        history_.clear();
-    }
+    clearHistory();
     emit sessionStarted(title);
     publish(session_->current(), true);
 }
@@ -200,10 +229,7 @@ void EngineWorker::reset() {
     if (!session_)
         return;
     session_->reset();
-    {
-        QMutexLocker lock(&mutex_);
-        history_.clear();
-    }
+    clearHistory();
     emit sessionStarted(QStringLiteral("Reset"));
     publish(session_->current(), true);
 }

@@ -4,10 +4,13 @@
 //
 // Frames: the latest frame wins. Each new state is published into one slot; frameReady() is
 // emitted only when the GUI has taken the previous frame, so a fast engine never floods the event
-// queue. Every frame is also appended to the session's frame history, which the GUI reads (frames
-// are immutable) to scrub back in time. Pause is not a queued command: pause() sets an atomic flag
-// that the minimizer polls, so a run stops within one minimization step.
+// queue. Every frame is also appended to the session's frame history (FrameHistory: within a memory
+// budget, the oldest frames spilled to a temporary file), which the GUI reads (frames are
+// immutable) to scrub back in time. If the history cannot be spilled, errorOccurred() says so once
+// per session and the frames stay in memory. Pause is not a queued command: pause() sets an atomic
+// flag that the minimizer polls, so a run stops within one minimization step.
 #include "Frame.hpp"
+#include "FrameHistory.hpp"
 #include "HexagonalCrystal.hpp"
 #include "JammingGenerator.hpp"
 #include "Session.hpp"
@@ -17,7 +20,6 @@
 #include <atomic>
 #include <memory>
 #include <optional>
-#include <vector>
 
 namespace jamscope {
 
@@ -40,10 +42,18 @@ public:
     bool running() const { return running_.load(); }
     /// Thread-safe: the newest frame; re-arms frameReady().
     FramePtr takeLatestFrame();
-    /// Thread-safe: every frame of the session so far (the timeline), and one of them.
-    std::vector<FramePtr> frames() const;
-    FramePtr frameAt(long index) const;
+    /// Thread-safe: the lowest index from which a step back cut the history since the last call
+    /// (frames from there on were replaced), or -1 if it was not cut.
+    long takeHistoryCut();
+    /// Thread-safe: one frame of the session so far (the timeline), read back from the spill file
+    /// if need be; null out of range or if it cannot be read (errorOccurred() says why).
+    FramePtr frameAt(long index);
     long frameCount() const;
+    /// Thread-safe: the memory budget of the frame history (FrameHistory::defaultBudget unless
+    /// set), and the folder of its spill file (the system's temporary folder unless set; used
+    /// when the next spill file is created, at the first spill of a session).
+    void setHistoryBudget(std::size_t bytes) { history_.setBudget(bytes); }
+    void setHistorySpillFolder(const QString& folder);
 
 public slots:
     void loadPacking(const QString& path);
@@ -72,6 +82,8 @@ signals:
 private:
     void start(const Packing<long double>& initial, const QString& title);
     void publish(const FramePtr& frame, bool appendToHistory);
+    void record(const FramePtr& frame);
+    void clearHistory();
     template <class F>
     void guarded(const char* what, F&& f);
 
@@ -81,9 +93,12 @@ private:
     std::atomic<bool> pause_{false};
     std::atomic<bool> running_{false};
     std::atomic<bool> framePending_{false};
-    mutable QMutex mutex_;
+    mutable QMutex mutex_; ///< guards latest_ and historyCut_; history_ has its own lock
     FramePtr latest_;
-    std::vector<FramePtr> history_;
+    long historyCut_ = -1;
+    FrameHistory history_;
+    std::atomic<bool> spillReported_{false};
+    std::atomic<bool> readReported_{false};
 };
 
 } // namespace jamscope

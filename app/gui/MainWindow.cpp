@@ -25,6 +25,7 @@
 #include <QTextBrowser>
 #include <QToolBar>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 namespace jamscope {
@@ -221,27 +222,35 @@ void MainWindow::onSessionStarted(const QString& title) {
 }
 
 void MainWindow::onFrameReady() {
-    const FramePtr latest = engine_.worker()->takeLatestFrame();
+    EngineWorker* w = engine_.worker();
+    // The cut first: a step back after it shows in the latest frame (index <= appended_).
+    long cut = w->takeHistoryCut();
+    const FramePtr latest = w->takeLatestFrame();
     if (!latest)
         return;
-    EngineWorker* w = engine_.worker();
-    // Frames coalesce: add every frame since the last one seen to the plots and tables.
-    if (latest->index <= appended_) { // a step back cut the history
-        plots_->setFrames(w->frames());
-        appended_ = latest->index;
+    if (latest->index <= appended_)
+        cut = cut < 0 ? latest->index : std::min(cut, latest->index);
+    // The event table and timeline marks keep what they listed: they are only added to beyond it.
+    const long listed = appended_;
+    if (cut >= 0 && cut <= appended_) {
+        plots_->truncate(cut);
+        appended_ = cut - 1;
     }
+    // Frames coalesce: add every frame since the last one seen to the plots and tables.
     for (long i = appended_ + 1; i <= latest->index; ++i) {
         const FramePtr f = w->frameAt(i);
+        if (!f && i >= w->frameCount())
+            break; // cut meanwhile: the next frameReady brings the new frames
         if (!f)
-            continue;
+            continue; // unreadable (the worker reported it)
         plots_->appendFrame(f);
-        if (!f->events.empty()) {
+        appended_ = i;
+        if (i > listed && !f->events.empty()) {
             events_->addEvents(f->events, i);
             for (const auto& e : f->events)
                 timeline_->addEventMarks(i, e.type);
         }
     }
-    appended_ = latest->index;
     timeline_->setFrameCount(latest->index + 1);
     if (following_) {
         timeline_->setCurrent(latest->index);

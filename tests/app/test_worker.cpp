@@ -35,6 +35,46 @@ bool waitForFrames(Engine& e, long count, int ms = 60000) {
     return QTest::qWaitFor([&] { return e.worker()->frameCount() >= count; }, ms);
 }
 
+// Waits for the first frame of the session that a change to double precision restarted.
+bool waitForDoubleSession(Engine& e) {
+    return QTest::qWaitFor(
+        [&] {
+            const FramePtr first = e.worker()->frameAt(0);
+            return e.worker()->frameCount() == 1 && first && first->precision == "double";
+        },
+        30000);
+}
+
+std::vector<FramePtr> allFrames(Engine& e) {
+    std::vector<FramePtr> frames;
+    for (long k = 0; k < e.worker()->frameCount(); ++k)
+        frames.push_back(e.worker()->frameAt(k));
+    return frames;
+}
+
+// Steps `count` times, keeping each new frame as published: right after its step it is the last
+// frame of the history, which always stays in memory.
+bool stepAndKeep(Engine& e, int count, std::vector<FramePtr>& kept) {
+    for (int k = 0; k < count; ++k) {
+        const long next = e.worker()->frameCount();
+        e.step();
+        if (!QTest::qWaitFor([&] { return e.worker()->frameCount() == next + 1; }, 30000))
+            return false;
+        kept.push_back(e.worker()->frameAt(next));
+    }
+    return true;
+}
+
+void compareStates(const Frame& a, const Frame& b) {
+    QCOMPARE(a.index, b.index);
+    QCOMPARE(a.strain, b.strain);
+    QVERIFY(a.x == b.x && a.y == b.y && a.diameter == b.diameter);
+    QVERIFY(a.energy == b.energy && a.stress == b.stress && a.modulus == b.modulus);
+    QCOMPARE(a.contacts.size(), b.contacts.size());
+    QCOMPARE(a.events.size(), b.events.size());
+    QVERIFY(a.motionX == b.motionX);
+}
+
 } // namespace
 
 class TestWorker : public QObject {
@@ -79,7 +119,7 @@ private slots:
         QTest::qWait(300);
         QCOMPARE(e.worker()->frameCount(), stopped);
         // Frames are consecutive and strains increasing: nothing was lost or half-written.
-        const auto frames = e.worker()->frames();
+        const auto frames = allFrames(e);
         for (std::size_t k = 1; k < frames.size(); ++k) {
             QCOMPARE(frames[k]->index, long(k));
             QVERIFY(frames[k]->strain > frames[k - 1]->strain);
@@ -95,7 +135,7 @@ private slots:
         e.step();     // one step backwards
         QVERIFY(QTest::qWaitFor([&] { return e.worker()->frameCount() >= 6; }, 60000));
         QTest::qWait(500);
-        const auto frames = e.worker()->frames();
+        const auto frames = allFrames(e);
         const double top = frames[frames.size() - 2]->strain;
         QVERIFY(std::abs(top - 0.004) < 1e-12);
         QVERIFY(std::abs(frames.back()->strain - (0.004 - 1e-3)) < 1e-12);
@@ -156,12 +196,7 @@ private slots:
     void stepBackReturnsToThePreviousState() {
         Engine e;
         presetWithStep(e, "gamma-pressure", 1e-3, Precision::Double);
-        QVERIFY(QTest::qWaitFor(
-            [&] {
-                return e.worker()->frameCount() == 1 &&
-                       e.worker()->frameAt(0)->precision == "double";
-            },
-            30000));
+        QVERIFY(waitForDoubleSession(e));
         e.step();
         e.step();
         QVERIFY(waitForFrames(e, 3));
@@ -169,6 +204,71 @@ private slots:
         QVERIFY(QTest::qWaitFor([&] { return e.worker()->frameCount() == 2; }, 10000));
         QVERIFY(std::abs(e.worker()->frameAt(1)->strain - 1e-3) < 1e-15);
         QCOMPARE(QString::fromStdString(e.worker()->frameAt(1)->precision), QString("double"));
+    }
+
+    // A budget of one byte: every frame but the last is spilled to disk and read back.
+    void aTinyHistoryBudgetSpillsAndReadsBack() {
+        Engine e;
+        QSignalSpy errors(e.worker(), &EngineWorker::errorOccurred);
+        e.worker()->setHistoryBudget(1);
+        presetWithStep(e, "gamma-pressure", 1e-3, Precision::Double);
+        QVERIFY(waitForDoubleSession(e));
+        std::vector<FramePtr> kept{e.worker()->frameAt(0)};
+        QVERIFY(stepAndKeep(e, 8, kept));
+        QCOMPARE(e.worker()->frameCount(), 9L);
+        for (long k = 0; k < 9; ++k) {
+            const FramePtr f = e.worker()->frameAt(k);
+            QVERIFY(f);
+            QCOMPARE(f == kept[k], k == 8); // the others are copies read from the spill file
+            compareStates(*f, *kept[k]);
+            if (QTest::currentTestFailed())
+                return;
+        }
+        QVERIFY(e.worker()->frameAt(8)->strain > kept[0]->strain);
+
+        // Step back: the history is cut at frame 7 (a spilled one), then grows again.
+        e.worker()->takeHistoryCut();
+        e.stepBack();
+        QVERIFY(QTest::qWaitFor([&] { return e.worker()->frameCount() == 8; }, 10000));
+        QCOMPARE(e.worker()->takeHistoryCut(), 7L);
+        QCOMPARE(e.worker()->takeHistoryCut(), -1L);
+        QCOMPARE(e.worker()->frameAt(7)->strain, kept[7]->strain);
+        kept.resize(8);
+        QVERIFY(stepAndKeep(e, 2, kept));
+        QCOMPARE(e.worker()->frameCount(), 10L);
+        for (long k = 0; k < 10; ++k) {
+            compareStates(*e.worker()->frameAt(k), *kept[k]);
+            if (QTest::currentTestFailed())
+                return;
+        }
+        QVERIFY(std::abs(kept[8]->strain - (kept[7]->strain + 1e-3)) < 1e-12);
+        QCOMPARE(errors.count(), 0);
+    }
+
+    // The spill folder's parent is a regular file: one error, and every frame stays in memory.
+    void anUnspillableHistoryIsReportedOnce() {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("not-a-folder");
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.close();
+        Engine e;
+        QSignalSpy errors(e.worker(), &EngineWorker::errorOccurred);
+        e.worker()->setHistoryBudget(1);
+        e.worker()->setHistorySpillFolder(file + "/spill");
+        presetWithStep(e, "point", 1e-4, Precision::Double);
+        QVERIFY(waitForDoubleSession(e));
+        std::vector<FramePtr> kept{e.worker()->frameAt(0)};
+        QVERIFY(stepAndKeep(e, 4, kept));
+        QVERIFY(QTest::qWaitFor([&] { return errors.count() >= 1; }, 5000));
+        QTest::qWait(100);
+        QCOMPARE(errors.count(), 1);
+        const QString text = errors.first().at(0).toString();
+        QVERIFY2(text.contains("could not be spilled") && text.contains("stays in memory") &&
+                     text.contains(file),
+                 qPrintable(text));
+        for (long k = 0; k < 5; ++k)
+            QCOMPARE(e.worker()->frameAt(k), kept[k]);
     }
 };
 
