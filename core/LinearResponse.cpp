@@ -154,22 +154,101 @@ Vector<Real> LinearResponse<Real>::solve(const Vector<Real>& b, Real bBox, Real*
     return x;
 }
 
+namespace {
+
+template <class Real>
+using DenseMatrix = Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic>;
+
+// The lowest eigenpair of a symmetric sparse matrix by shift-and-invert: factor H - s I with a
+// shift s below the lowest eigenvalue (Sylvester's law of inertia: H - s I has as many negative
+// LDL^T pivots as H has eigenvalues below s), then inverse iteration converges to the eigenvalue
+// nearest s, the lowest, at the rate (l1 - s) / (l2 - s). The shift starts just below zero (the
+// states asked about are at or past a loss of stability) and moves down until no pivot is
+// negative, then back up by bisection on the inertia so that l1 - s is small. Returns false if
+// no shift could be factored.
+template <class Real>
+bool lowestEigenpair(const SparseMatrix<Real>& h, Real& lambda, Vector<Real>& v) {
+    const int m = static_cast<int>(h.rows());
+    const Real scale = h.diagonal().cwiseAbs().maxCoeff();
+    if (!(scale > 0))
+        return false;
+    SparseMatrix<Real> identity(m, m);
+    identity.setIdentity();
+    Eigen::SimplicialLDLT<SparseMatrix<Real>> ldlt;
+    ldlt.analyzePattern(h);
+    // Factors h - s I; the number of negative pivots, or -1 if the factorization failed.
+    auto below = [&](Real shift) {
+        ldlt.factorize(h - shift * identity);
+        if (ldlt.info() != Eigen::Success)
+            return -1;
+        const auto& d = ldlt.vectorD();
+        return static_cast<int>((d.array() < Real(0)).count() + (d.array() == Real(0)).count());
+    };
+    Real lo = -Real(1e-6) * scale, hi = 0;
+    int tries = 0;
+    for (int count = below(lo); count != 0; count = below(lo)) {
+        if (++tries > 60)
+            return false;
+        hi = lo;
+        lo *= 4;
+    }
+    // l1 in [lo, hi]: bisect towards it while hi is a known upper bound (or zero).
+    for (int k = 0; k < 6 && hi < 0; ++k) {
+        const Real mid = (lo + hi) / 2;
+        if (below(mid) == 0)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    if (below(lo) != 0)
+        return false;
+    // A fixed start (the same answer every run), not orthogonal to any mode in practice.
+    v.resize(m);
+    for (int k = 0; k < m; ++k)
+        v[k] = Real(1) + Real(0.5) * std::sin(Real(1.3) * Real(k) + Real(0.7));
+    v.normalize();
+    const Real tolerance = std::sqrt(std::numeric_limits<Real>::epsilon());
+    for (int it = 0; it < 500; ++it) {
+        Vector<Real> w = ldlt.solve(v);
+        w.normalize();
+        if (w.dot(v) < 0)
+            w = -w;
+        const Real change = (w - v).norm();
+        v = std::move(w);
+        if (change < tolerance)
+            break;
+    }
+    lambda = v.dot(h * v);
+    return true;
+}
+
+} // namespace
+
 template <class Real>
 Vector<Real> LinearResponse<Real>::softestMode(Real* boxEntry, Real* eigenvalue,
-                                               int maxCoordinates) const {
-    const int m = static_cast<int>(solver_->matrix.rows());
-    if (m == 0 || m > maxCoordinates)
+                                               SoftestModeMethod method) const {
+    const SparseMatrix<Real>& h = solver_->matrix;
+    const int m = static_cast<int>(h.rows());
+    if (m == 0)
         return {};
-    using Dense = Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic>;
-    const Eigen::SelfAdjointEigenSolver<Dense> es(Dense(solver_->matrix));
-    const Vector<Real> v = es.eigenvectors().col(0);
+    if (method == SoftestModeMethod::Automatic)
+        method = m <= 200 ? SoftestModeMethod::Dense : SoftestModeMethod::ShiftInvert;
+    Vector<Real> v;
+    Real lambda = 0;
+    if (method == SoftestModeMethod::Dense) {
+        const Eigen::SelfAdjointEigenSolver<DenseMatrix<Real>> es{DenseMatrix<Real>(h)};
+        v = es.eigenvectors().col(0);
+        lambda = es.eigenvalues()[0];
+    } else if (!lowestEigenpair(h, lambda, v)) {
+        return {};
+    }
     Vector<Real> x = Vector<Real>::Zero(2 * packing_.size());
     for (std::size_t k = 0; k < dof_.size(); ++k)
         x[dof_[k]] = v[k];
     if (boxEntry)
         *boxEntry = boxRow_ >= 0 ? v[boxRow_] : Real(0);
     if (eigenvalue)
-        *eigenvalue = es.eigenvalues()[0];
+        *eigenvalue = lambda;
     return x;
 }
 

@@ -52,6 +52,8 @@ struct StrainResponse {
     Real boxRate = 0;    ///< dA/dq along the path (fixed pressure; 0 at fixed phi)
 };
 
+enum class SoftestModeMethod { Automatic, Dense, ShiftInvert };
+
 template <class Real>
 class LinearResponse {
 public:
@@ -72,10 +74,13 @@ public:
     Vector<Real> solve(const Vector<Real>& b, Real bBox = 0, Real* xBox = nullptr) const;
     Ensemble ensemble() const { return ensemble_; }
     /// The eigenvector of the backbone Hessian (with the box row at fixed pressure) with the
-    /// lowest eigenvalue, as 2N disk entries (zero on rattlers) and the box-area entry; empty for
-    /// more than maxCoordinates coordinates (a dense eigen-solve). The direction in which an
-    /// unstable state leaves its saddle.
-    Vector<Real> softestMode(Real* boxEntry, Real* eigenvalue, int maxCoordinates = 4000) const;
+    /// lowest eigenvalue, as 2N disk entries (zero on rattlers) and the box-area entry (unit norm
+    /// over the backbone coordinates); empty if it could not be computed. The direction in which
+    /// an unstable state leaves its saddle. Automatic: a dense eigen-solve up to 200
+    /// coordinates, sparse shift-and-invert iteration above (O(N^3) against a few sparse
+    /// factorizations).
+    Vector<Real> softestMode(Real* boxEntry, Real* eigenvalue,
+                             SoftestModeMethod method = SoftestModeMethod::Automatic) const;
 
 private:
     Packing<Real> packing_;

@@ -70,8 +70,7 @@ bool leaveSaddle(Packing<Real>& p, Interaction<Real>& interaction, const Minimiz
     if (response.stable())
         return false;
     Real box = 0, lambda = 0;
-    // A dense eigen-solve: affordable up to about a thousand coordinates (N ~ 500).
-    const Vector<Real> mode = response.softestMode(&box, &lambda, 1000);
+    const Vector<Real> mode = response.softestMode(&box, &lambda);
     if (mode.size() == 0)
         return false;
     const Real scale = Real(1e-3) * p.meanDiameter / mode.cwiseAbs().maxCoeff();

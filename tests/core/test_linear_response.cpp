@@ -6,6 +6,7 @@
 #include "Measurement.hpp"
 #include "Minimizer.hpp"
 #include <QtTest>
+#include <random>
 
 using namespace jamscope;
 using Real = long double;
@@ -154,6 +155,50 @@ private slots:
                          qPrintable(QString("%1 -> %2").arg(double(previous)).arg(double(worst))));
             previous = worst;
         }
+    }
+
+    // The softest mode by sparse shift-and-invert (used above 200 coordinates) against the dense
+    // eigen-solve: on the jammed state (lowest eigenvalue > 0) and on states compressed out of
+    // force balance and displaced (lowest eigenvalue < 0, down to -0.5, which makes the shift
+    // search move below zero), at fixed phi and with the box row at fixed pressure. Inverse
+    // iteration stops at a change of sqrt(eps) ~ 3e-10 in the unit eigenvector, so eigenvalues
+    // agree to ~1e-9 relative.
+    void softestModeShiftInvertMatchesDense_data() {
+        QTest::addColumn<bool>("atPressure");
+        QTest::addColumn<double>("compression");
+        QTest::addColumn<double>("displacement");
+        for (const bool atPressure : {false, true}) {
+            const char* e = atPressure ? "pressure" : "phi";
+            QTest::addRow("%s, minimum", e) << atPressure << 0.0 << 0.0;
+            QTest::addRow("%s, 2%% compressed", e) << atPressure << 0.02 << 0.01;
+            QTest::addRow("%s, 10%% compressed", e) << atPressure << 0.1 << 0.1;
+        }
+    }
+    void softestModeShiftInvertMatchesDense() {
+        QFETCH(bool, atPressure);
+        QFETCH(double, compression);
+        QFETCH(double, displacement);
+        Packing<Real> p = jammed();
+        applyAffineStrain(p, Strain::Compression, Real(-compression) * p.box.area());
+        std::mt19937_64 rng(7);
+        std::uniform_real_distribution<double> u(-1, 1);
+        for (int k = 0; k < p.positions.size(); ++k)
+            p.positions[k] += Real(displacement * u(rng));
+        Interaction<Real> interaction;
+        const ContactNetwork<Real> network(p.size(), interaction.contacts(p));
+        const LinearResponse<Real> response(
+            p, network, atPressure ? Ensemble::FixedPressure : Ensemble::FixedPhi);
+        Real boxDense = 0, boxSparse = 0, lambdaDense = 0, lambdaSparse = 0;
+        const Vector<Real> dense =
+            response.softestMode(&boxDense, &lambdaDense, SoftestModeMethod::Dense);
+        const Vector<Real> sparse =
+            response.softestMode(&boxSparse, &lambdaSparse, SoftestModeMethod::ShiftInvert);
+        QVERIFY(dense.size() == sparse.size() && sparse.size() > 0);
+        QCOMPARE(lambdaDense<0, displacement> 0);
+        QVERIFY2(std::abs(lambdaSparse - lambdaDense) <= 1e-8 * std::abs(lambdaDense),
+                 qPrintable(QString("%1 %2").arg(double(lambdaSparse)).arg(double(lambdaDense))));
+        const Real overlap = std::abs(dense.dot(sparse) + boxDense * boxSparse);
+        QVERIFY2(overlap > 1 - 1e-8, qPrintable(QString::number(double(1 - overlap))));
     }
 };
 
