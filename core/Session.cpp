@@ -17,8 +17,8 @@ public:
 
     Precision precision() const override { return precisionOf<Real>(); }
     const SessionSettings& settings() const override { return settings_; }
-    FramePtr current() const override { return history_.back().frame; }
-    long index() const override { return history_.back().frame->index; }
+    FramePtr current() const override { return frame_; }
+    long index() const override { return history_.back().index; }
     double strain() const override { return protocol_.strain(); }
     Packing<long double> state() const override {
         return convertPacking<long double>(protocol_.state());
@@ -32,10 +32,9 @@ public:
         if (rebuild) {
             protocol_ = QuasistaticProtocol<Real>(protocol_.state(), s.spec);
             push(protocol_.state(), protocol_.record(), {});
-        } else if (s.motion && history_.back().frame->motionX.empty()) {
+        } else if (s.motion && frame_->motionX.empty()) {
             // The motion field was hidden: compute it for the current frame now.
-            history_.back().frame = std::make_shared<const Frame>(
-                makeFrame(protocol_, protocol_.state(), protocol_.record(), index(), true));
+            rebuildFrame();
         }
         return current();
     }
@@ -76,44 +75,74 @@ public:
     bool back() override {
         if (history_.size() < 2)
             return false;
+        bytes_ -= history_.back().bytes;
         history_.pop_back();
         restore();
         return true;
     }
 
     void reset() override {
-        history_.erase(history_.begin() + 1, history_.end());
+        while (history_.size() > 1) {
+            bytes_ -= history_.back().bytes;
+            history_.pop_back();
+        }
         restore();
     }
 
 private:
+    // A past state: enough to continue from it and to rebuild its frame. Frames are not kept
+    // here (only the current one): the app keeps the frames of the timeline in its own bounded,
+    // spilling history, and a step back rebuilds the frame it lands on, identical to the first.
     struct Entry {
         Packing<Real> state;
         StateRecord<Real> record;
-        FramePtr frame;
+        long index = 0;
+        std::vector<ContactChange> events; ///< found in the step that led to this state
+        std::size_t bytes = 0;
     };
+
+    static std::size_t bytesOf(const Entry& e) {
+        const std::size_t n = static_cast<std::size_t>(e.state.size());
+        return sizeof(Entry) + sizeof(Real) * (5 * n + 8) + n + // positions, delta, motion, flags
+               sizeof(PairImage) * e.record.contactSet.capacity() +
+               e.events.size() * sizeof(ContactChange);
+    }
 
     void push(const Packing<Real>& p, const StateRecord<Real>& r,
               std::vector<ContactChange> events) {
-        const long next = history_.empty() ? 0 : history_.back().frame->index + 1;
-        Frame f = makeFrame(protocol_, p, r, next, settings_.motion);
-        f.events = std::move(events);
-        history_.push_back({p, r, std::make_shared<const Frame>(std::move(f))});
-        // Bounded memory: past the budget the oldest states are forgotten (their frames, which
-        // the app keeps for the timeline, stay with it).
-        while (history_.size() > maxHistory)
+        Entry e{p, r, history_.empty() ? 0 : history_.back().index + 1, std::move(events), 0};
+        e.bytes = bytesOf(e);
+        bytes_ += e.bytes;
+        history_.push_back(std::move(e));
+        rebuildFrame();
+        // Bounded memory: past the budget the oldest states are forgotten (a step back stops at
+        // the oldest one kept).
+        while (history_.size() > 2 &&
+               (bytes_ > settings_.historyBytes || history_.size() > maxHistory)) {
+            bytes_ -= history_.front().bytes;
             history_.pop_front();
+        }
+    }
+
+    void rebuildFrame() {
+        const Entry& e = history_.back();
+        Frame f = makeFrame(protocol_, e.state, e.record, e.index, settings_.motion);
+        f.events = e.events;
+        frame_ = std::make_shared<const Frame>(std::move(f));
     }
 
     void restore() {
         const Entry& e = history_.back();
         protocol_ = QuasistaticProtocol<Real>(e.state, e.record, settings_.spec);
+        rebuildFrame();
     }
 
     static constexpr std::size_t maxHistory = 4096;
     SessionSettings settings_;
     QuasistaticProtocol<Real> protocol_;
     std::deque<Entry> history_;
+    std::size_t bytes_ = 0;
+    FramePtr frame_;
 };
 
 } // namespace

@@ -4,6 +4,7 @@
 // turns each state into a Frame. No Qt: the app's worker thread drives it, tests call it directly.
 #include "Frame.hpp"
 #include "StrainRun.hpp"
+#include <cstddef>
 #include <functional>
 #include <memory>
 
@@ -16,6 +17,8 @@ struct SessionSettings {
     bool adaptive = false;
     bool motion = true; ///< compute and copy the motion field into frames
     double refine = 1e-9;
+    /// Memory for past states (step back); past it the oldest are forgotten.
+    std::size_t historyBytes = std::size_t(256) << 20;
 };
 
 class Session {

@@ -17,3 +17,4 @@ jamscope_add_test(test_trajectory test_trajectory.cpp)
 # test_trajectory checks the file's structure and builds malformed files with the HDF5 C API.
 target_include_directories(test_trajectory PRIVATE ${HDF5_INCLUDE_DIRS})
 jamscope_add_test(test_frame_history test_frame_history.cpp)
+jamscope_add_test(test_session test_session.cpp)
