@@ -5,6 +5,7 @@
 #include <QItemSelectionModel>
 #include <QScrollBar>
 #include <QStringList>
+#include <algorithm>
 
 namespace jamscope {
 
@@ -161,6 +162,18 @@ void EventTableModel::addEvents(const std::vector<ContactChange>& events, long f
     for (const ContactChange& c : events)
         rows_.push_back(Row{c, frameIndex});
     endInsertRows();
+}
+
+void EventTableModel::truncate(long frameCount) {
+    // Rows are in frame order: the first row of a frame at or past the cut starts the tail.
+    const auto tail = std::find_if(rows_.begin(), rows_.end(),
+                                   [&](const Row& r) { return r.frame >= frameCount; });
+    if (tail == rows_.end())
+        return;
+    const int first = static_cast<int>(tail - rows_.begin());
+    beginRemoveRows(QModelIndex(), first, rowCount() - 1);
+    rows_.erase(tail, rows_.end());
+    endRemoveRows();
 }
 
 void EventTableModel::clear() {

@@ -36,6 +36,8 @@ public:
 
     /// Appends these events, found in the step that led to frame frameIndex.
     void addEvents(const std::vector<ContactChange>& events, long frameIndex);
+    /// Drops the events of frames at or beyond frameCount (the history was cut there).
+    void truncate(long frameCount);
     void clear();
 
     const ContactChange& event(int row) const { return rows_[row].change; }
@@ -66,6 +68,8 @@ public:
     /// Appends these events, found in the step that led to frame frameIndex. Follows the newest
     /// row when the view was scrolled to the bottom.
     void addEvents(const std::vector<ContactChange>& events, long frameIndex);
+    /// Drops the events of frames at or beyond frameCount (the history was cut there).
+    void truncate(long frameCount) { model_->truncate(frameCount); }
     void clear();
     int eventCount() const { return model_->rowCount(); }
 

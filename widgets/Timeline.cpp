@@ -30,6 +30,15 @@ void TimelineSlider::addMark(long frame, ChangeType type) {
     update();
 }
 
+void TimelineSlider::truncateMarks(long frameCount) {
+    const auto kept = std::remove_if(marks_.begin(), marks_.end(),
+                                     [&](const Mark& m) { return m.frame >= frameCount; });
+    if (kept == marks_.end())
+        return;
+    marks_.erase(kept, marks_.end());
+    update();
+}
+
 void TimelineSlider::clearMarks() {
     marks_.clear();
     update();
@@ -116,6 +125,10 @@ long Timeline::current() const {
 
 void Timeline::addEventMarks(long frameIndex, ChangeType type) {
     slider_->addMark(frameIndex, type);
+}
+
+void Timeline::truncateEventMarks(long frameCount) {
+    slider_->truncateMarks(frameCount);
 }
 
 void Timeline::clearEventMarks() {

@@ -22,6 +22,8 @@ public:
     explicit TimelineSlider(QWidget* parent = nullptr);
     void addMark(long frame, ChangeType type);
     void clearMarks();
+    /// Drops the marks of frames at or beyond frameCount.
+    void truncateMarks(long frameCount);
     const std::vector<Mark>& marks() const { return marks_; }
     /// The x coordinate at which the tick of this frame is drawn.
     int tickPosition(long frame) const;
@@ -45,6 +47,8 @@ public:
     /// A tick for a change reported in this frame.
     void addEventMarks(long frameIndex, ChangeType type);
     void clearEventMarks();
+    /// Drops the event marks of frames at or beyond frameCount (the history was cut there).
+    void truncateEventMarks(long frameCount);
 
     long frameCount() const { return count_; }
     long current() const;

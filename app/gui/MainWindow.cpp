@@ -230,10 +230,11 @@ void MainWindow::onFrameReady() {
         return;
     if (latest->index <= appended_)
         cut = cut < 0 ? latest->index : std::min(cut, latest->index);
-    // The event table and timeline marks keep what they listed: they are only added to beyond it.
-    const long listed = appended_;
+    // Frames past the cut are gone: so are their points, events and marks.
     if (cut >= 0 && cut <= appended_) {
         plots_->truncate(cut);
+        events_->truncate(cut);
+        timeline_->truncateEventMarks(cut);
         appended_ = cut - 1;
     }
     // Frames coalesce: add every frame since the last one seen to the plots and tables.
@@ -245,7 +246,7 @@ void MainWindow::onFrameReady() {
             continue; // unreadable (the worker reported it)
         plots_->appendFrame(f);
         appended_ = i;
-        if (i > listed && !f->events.empty()) {
+        if (!f->events.empty()) {
             events_->addEvents(f->events, i);
             for (const auto& e : f->events)
                 timeline_->addEventMarks(i, e.type);

@@ -75,6 +75,32 @@ private slots:
         QVERIFY(std::abs(w.shownFrame()->events[0].strain - 0.0038878) < 1e-6);
     }
 
+    // Stepping back over a change cuts it from the table and the timeline; stepping forward
+    // again finds it once.
+    void steppingBackOverAnEventRemovesIt() {
+        MainWindow w;
+        w.setHeadless(true);
+        w.show();
+        w.openPreset("gamma-pressure");
+        QVERIFY(waitForFrame(w, 0));
+        w.engine().run(0.0042); // through the jump near 0.0039, in steps of 1e-4
+        QVERIFY(QTest::qWaitFor([&] { return !w.engine().worker()->running(); }, 60000));
+        QVERIFY(waitForFrame(w, 42));
+        QCOMPARE(w.events()->eventCount(), 1);
+        QCOMPARE(w.timeline()->eventMarkCount(), 1);
+        for (int k = 0; k < 5; ++k)
+            action(w, "Step back")->trigger();
+        QVERIFY(QTest::qWaitFor(
+            [&] { return w.shownFrame()->index == 37 && w.events()->eventCount() == 0; }, 10000));
+        QCOMPARE(w.timeline()->eventMarkCount(), 0);
+        w.engine().run(0.0042);
+        QVERIFY(QTest::qWaitFor([&] { return !w.engine().worker()->running(); }, 60000));
+        QVERIFY(waitForFrame(w, 42));
+        QCOMPARE(w.events()->eventCount(), 1);
+        QCOMPARE(w.timeline()->eventMarkCount(), 1);
+        QVERIFY(std::abs(w.events()->eventModel()->event(0).strain - 0.0038878) < 1e-6);
+    }
+
     void corruptFileKeepsThePreviousState() {
         MainWindow w;
         w.setHeadless(true);

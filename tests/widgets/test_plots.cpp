@@ -239,6 +239,41 @@ private slots:
             QCOMPARE(panel.eventSeries(PlotPanel::Plot(p), ChangeType::Point)->count(), 0);
     }
 
+    // After a step back the panel is cut, not rebuilt: the same curves, markers and axes as
+    // setFrames on the frames that remain, and appending goes on from there.
+    void truncateMatchesSetFrames() {
+        for (const int keep : {30, 3, 0}) {
+            PlotPanel cut, rebuilt;
+            for (const auto& f : s_.frames)
+                cut.appendFrame(f);
+            cut.truncate(keep);
+            const std::vector<FramePtr> part(s_.frames.begin(), s_.frames.begin() + keep);
+            rebuilt.setFrames(part);
+            QCOMPARE(cut.frameCount(), long(keep));
+            QCOMPARE(cut.eventMarkerCount(), rebuilt.eventMarkerCount());
+            for (int c = 0; c < PlotPanel::curveCount; ++c)
+                QCOMPARE(cut.series(PlotPanel::Curve(c))->points(),
+                         rebuilt.series(PlotPanel::Curve(c))->points());
+            for (int p = 0; p < PlotPanel::plotCount; ++p) {
+                QCOMPARE(cut.eventSeries(PlotPanel::Plot(p), ChangeType::Point)->points(),
+                         rebuilt.eventSeries(PlotPanel::Plot(p), ChangeType::Point)->points());
+                if (keep > 1) {
+                    QCOMPARE(cut.axisX(PlotPanel::Plot(p))->max(),
+                             rebuilt.axisX(PlotPanel::Plot(p))->max());
+                    QCOMPARE(cut.axisY(PlotPanel::Plot(p))->min(),
+                             rebuilt.axisY(PlotPanel::Plot(p))->min());
+                }
+            }
+            for (std::size_t k = keep; k < s_.frames.size(); ++k) {
+                cut.appendFrame(s_.frames[k]);
+                rebuilt.appendFrame(s_.frames[k]);
+            }
+            QCOMPARE(cut.series(PlotPanel::EnergyCurve)->points(),
+                     rebuilt.series(PlotPanel::EnergyCurve)->points());
+            QCOMPARE(cut.eventMarkerCount(), rebuilt.eventMarkerCount());
+        }
+    }
+
     void longRunsAreDecimated() {
         // 25 000 frames: all kept (CSV), at most maxDrawnPoints drawn, the latest always.
         Frame base = *s_.frames[0];
