@@ -1,18 +1,21 @@
 // jamscope-bench-view: frames per second of the packing view under Xvfb, at N = 256 ... 16384,
 // with and without the contact network and motion arrows. Each frame is setFrame + update,
-// timed to QOpenGLWidget::frameSwapped (repaint() is coalesced by Qt and is no clock).
+// timed to QOpenGLWidget::frameSwapped (repaint() is coalesced by Qt and is no clock). The median
+// frame time is printed beside the mean rate: another process's load stretches some frames, and
+// the median stays near what an idle machine gives.
 //
 // Usage: xvfb-run -a -s "-screen 0 1280x1024x24" build/bin/jamscope-bench-view   (Markdown table)
 #include "PackingView.hpp"
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QSignalSpy>
-#include <QSurfaceFormat>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <random>
 #include <sys/resource.h>
+#include <vector>
 
 using namespace jamscope;
 
@@ -76,7 +79,7 @@ double processCpuSeconds() {
 }
 
 struct Result {
-    double fps, cpuMs;
+    double fps, medianMs, cpuMs;
 };
 
 Result measure(PackingView& view, const std::vector<FramePtr>& frames, int count) {
@@ -90,29 +93,34 @@ Result measure(PackingView& view, const std::vector<FramePtr>& frames, int count
                 return;
     };
     present(frames[0]); // shaders compiled, buffers allocated
-    QElapsedTimer t;
+    std::vector<double> ms;
+    QElapsedTimer t, frameTimer;
     t.start();
     const double cpu0 = processCpuSeconds();
-    for (int k = 0; k < count; ++k)
+    for (int k = 0; k < count; ++k) {
+        frameTimer.start();
         present(frames[k % frames.size()]);
-    return {count / (t.nsecsElapsed() * 1e-9), (processCpuSeconds() - cpu0) * 1e3 / count};
+        ms.push_back(frameTimer.nsecsElapsed() * 1e-6);
+    }
+    const double cpuMs = (processCpuSeconds() - cpu0) * 1e3 / count;
+    std::nth_element(ms.begin(), ms.begin() + count / 2, ms.end());
+    return {count / (t.nsecsElapsed() * 1e-9), ms[count / 2], cpuMs};
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
-    QSurfaceFormat format = QSurfaceFormat::defaultFormat();
-    format.setVersion(3, 2);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    QSurfaceFormat::setDefaultFormat(format);
+    PackingView::setDefaultSurfaceFormat(); // as the app and the tests
     QApplication app(argc, argv);
     PackingView view;
     view.resize(800, 800);
     view.show();
     QApplication::processEvents();
-    std::printf("| N | contacts and arrows | fps (800x800) | CPU per frame, all threads (ms) |\n"
-                "|---|---|---|---|\n");
-    for (const int side : {16, 32, 64, 128}) {
+    std::printf(
+        "| N | contacts and arrows | fps (800x800) | median frame (ms) | CPU per frame, all "
+        "threads (ms) |\n"
+        "|---|---|---|---|---|\n");
+    for (const int side : {16, 32, 64, 100, 128}) {
         std::vector<FramePtr> frames;
         for (int k = 0; k < 4; ++k)
             frames.push_back(syntheticFrame(side, side, 10 + k));
@@ -120,9 +128,9 @@ int main(int argc, char** argv) {
             view.setShowContacts(decorated);
             view.setShowMotion(decorated);
             view.fitView();
-            const Result r = measure(view, frames, side >= 128 ? 15 : 40);
-            std::printf("| %d | %s | %.1f | %.1f |\n", side * side, decorated ? "shown" : "hidden",
-                        r.fps, r.cpuMs);
+            const Result r = measure(view, frames, side >= 100 ? 60 : 120);
+            std::printf("| %d | %s | %.1f | %.1f | %.1f |\n", side * side,
+                        decorated ? "shown" : "hidden", r.fps, r.medianMs, r.cpuMs);
             std::fflush(stdout);
         }
     }

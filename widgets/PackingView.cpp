@@ -5,16 +5,19 @@
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
+#include <QOpenGLFunctions>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCommand.h>
 #include <vtkFloatArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
 #include <vtkOpenGLState.h>
 #include <vtkPointData.h>
 #include <vtkPointGaussianMapper.h>
@@ -28,6 +31,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkTextProperty.h>
 #include <vtkTypeInt64Array.h>
+#include <vtkUniforms.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkVariant.h>
 
@@ -36,6 +40,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace jamscope {
@@ -74,9 +79,10 @@ constexpr Rgb kRemoved{230, 20, 20};
 constexpr Rgb kOverlay{110, 40, 170};
 constexpr Rgb kArrow{20, 90, 220};
 constexpr double kImageLightening = 0.6;
-constexpr double kContactMaxWidth = 0.15; ///< at the largest force
-constexpr double kContactMinWidth = 0.03; ///< floor of the width, and rattler contacts
-constexpr double kContactMinPixels = 1.0; ///< floor of the width on screen
+constexpr double kContactMaxWidth = 0.15;  ///< at the largest force
+constexpr double kContactMinWidth = 0.03;  ///< floor of the width, and rattler contacts
+constexpr double kContactMinPixels = 1.0;  ///< floor of the width on screen
+constexpr double kContactLinePixels = 1.5; ///< contacts drawn narrower than this are lines
 constexpr double kChangeWidth = 0.14;
 constexpr double kArrowLongest = 0.8;
 constexpr double kPickPixels = 4;
@@ -92,22 +98,58 @@ void setColor(vtkProperty* p, Rgb c) {
     p->SetColor(c.r / 255.0, c.g / 255.0, c.b / 255.0);
 }
 
+// ---- the render window ------------------------------------------------------------------------
+// VTK 9.1 renders into a framebuffer of its own, and at the end of a frame blits it (colour and
+// depth) into a second one and that into the current framebuffer (BlitToCurrent): two copies of
+// the whole view before Qt composes the widget's framebuffer into the window, about 2 ms of each
+// frame at 800x800 under llvmpipe. This window renders straight into the framebuffer bound when
+// Render() is called: the QOpenGLWidget's (bound by Qt before paintGL; it has a depth and stencil
+// buffer) or renderImage's target.
+class WidgetRenderWindow : public vtkGenericOpenGLRenderWindow {
+public:
+    static WidgetRenderWindow* New();
+    vtkTypeMacro(WidgetRenderWindow, vtkGenericOpenGLRenderWindow);
+
+    // vtkOpenGLRenderWindow::Start without creating and binding its render framebuffer.
+    void Start() override {
+        this->MakeCurrent();
+        // The context is Qt's: VTK's cached GL state is re-read (as Start does for such contexts).
+        this->GetState()->Initialize(this);
+        this->GetState()->vtkglEnable(GL_BLEND);
+        this->GetState()->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE,
+                                                 GL_ONE_MINUS_SRC_ALPHA);
+        this->GetState()->PushFramebufferBindings(); // End() pops them
+    }
+    // The frame is already where Qt wants it: nothing to blit.
+    void Frame() override { this->InvokeEvent(vtkCommand::WindowFrameEvent, nullptr); }
+};
+vtkStandardNewMacro(WidgetRenderWindow);
+
 // ---- the disks -------------------------------------------------------------------------------
-// One point per disk, drawn by vtkPointGaussianMapper as a screen-facing splat whose fragment
-// shader keeps the circle of the disk's radius (an impostor: one primitive per disk instead of a
-// polygon fan, which llvmpipe rasterizes an order of magnitude slower) and darkens its outermost
-// pixel into the outline (one pixel at any zoom, from the screen-space gradient of the radius).
-// The radius and colour are per-point arrays. The image copies use a second mapper on the same
-// data whose shader blends the colours towards white.
-std::string splatCode(double lightening) {
+// One point per disk, drawn as an impostor: a screen-facing square whose fragment shader keeps
+// the circle of the disk's radius and darkens its outermost pixel into the outline (one pixel at
+// any zoom); one primitive per disk instead of a polygon fan, which llvmpipe rasterizes an order
+// of magnitude slower. The radius and colour are per-point arrays of one polydata, drawn
+// - as GL point sprites (vertex cells, gl_PointSize from the radius) when every centre is in view
+//   and the largest disk fits the largest point size: no geometry shader and one primitive per
+//   disk, which under llvmpipe halves what the disks cost. GL drops a point whose centre is out of
+//   view, which is why the sprites need every centre in view (a fitted view always has them);
+// - else as vtkPointGaussianMapper splats, whose geometry shader emits a square per point.
+// The image copies are always splats (their centres lie outside the cell), from a second splat
+// mapper on the same data whose shader blends the colours towards white.
+std::string outlineGlsl() {
     const double o = kOutline.r / 255.0;
+    return "vec3(" + std::to_string(o) + ")";
+}
+
+std::string splatCode(double lightening) {
     return "//VTK::Color::Impl\n"
            "  float r2 = dot(offsetVCVSOutput.xy, offsetVCVSOutput.xy);\n"
            "  if (r2 > 1.0) { discard; }\n"
            "  float r = sqrt(r2);\n"
-           "  if (r > 1.0 - length(vec2(dFdx(r), dFdy(r)))) { diffuseColor = vec3(" +
-           std::to_string(o) +
-           "); }\n"
+           "  if (r > 1.0 - length(vec2(dFdx(r), dFdy(r)))) { diffuseColor = " +
+           outlineGlsl() +
+           "; }\n"
            "  diffuseColor = mix(diffuseColor, vec3(1.0), " +
            std::to_string(lightening) +
            ");\n"
@@ -115,9 +157,9 @@ std::string splatCode(double lightening) {
 }
 
 // The splat mapper emits one equilateral triangle per point; a square around the circle has 30 %
-// fewer fragments (the cost that dominates under llvmpipe), so its geometry shader is edited to
-// emit a quad. If VTK's shader text ever differs, nothing is replaced and the triangles remain
-// (the circle still fits: triangleScale 1 is the triangle's incircle).
+// fewer fragments, so its geometry shader is edited to emit a quad. If VTK's shader text ever
+// differs, nothing is replaced and the triangles remain (the circle still fits: triangleScale 1 is
+// the triangle's incircle).
 void useQuadSplats(vtkActor* actor) {
     vtkShaderProperty* sp = actor->GetShaderProperty();
     sp->AddGeometryShaderReplacement("layout(triangle_strip, max_vertices = 3) out;", true,
@@ -140,6 +182,39 @@ void useQuadSplats(vtkActor* actor) {
         false);
 }
 
+// The sprites' shaders: the point size is the disk's diameter in pixels (the uniform
+// pixelsPerWorld is set for each render) and the fragment shader cuts the circle and its
+// one-pixel outline (2 / diameter in units of the radius) as splatCode does.
+void usePointSprites(vtkActor* actor) {
+    vtkShaderProperty* sp = actor->GetShaderProperty();
+    sp->GetVertexCustomUniforms()->SetUniformf("pixelsPerWorld", 1.0f);
+    sp->AddVertexShaderReplacement("//VTK::PositionVC::Dec", true,
+                                   "//VTK::PositionVC::Dec\n"
+                                   "in float radiusMC;\n"
+                                   "out float diameterPixels;",
+                                   false);
+    sp->AddVertexShaderReplacement("//VTK::PositionVC::Impl", true,
+                                   "//VTK::PositionVC::Impl\n"
+                                   "  diameterPixels = 2.0 * radiusMC * pixelsPerWorld;\n"
+                                   "  gl_PointSize = diameterPixels;",
+                                   false);
+    sp->AddFragmentShaderReplacement("//VTK::Color::Dec", true,
+                                     "//VTK::Color::Dec\n"
+                                     "in float diameterPixels;",
+                                     false);
+    sp->AddFragmentShaderReplacement(
+        "//VTK::Color::Impl", true,
+        "//VTK::Color::Impl\n"
+        "  vec2 c = 2.0 * gl_PointCoord - 1.0;\n"
+        "  float r2 = dot(c, c);\n"
+        "  if (r2 > 1.0) { discard; }\n"
+        "  if (sqrt(r2) > 1.0 - 2.0 / diameterPixels) { diffuseColor = " +
+            outlineGlsl() +
+            "; }\n"
+            "  ambientColor = vec3(0.0);\n",
+        false);
+}
+
 class DiskLayer {
 public:
     DiskLayer(vtkRenderer* renderer, double z) : z_(z) {
@@ -148,18 +223,31 @@ public:
         colors_->SetNumberOfComponents(3);
         radius_->SetName("radius");
         radius_->SetNumberOfComponents(1);
+        verts_->SetData(vertOffsets_, vertConnectivity_);
         data_->SetPoints(points_);
+        data_->SetVerts(verts_);
         data_->GetPointData()->AddArray(colors_);
         data_->GetPointData()->AddArray(radius_);
-        setUp(mapper_, 0.0);
-        setUp(imageMapper_, kImageLightening);
-        actor_->SetMapper(mapper_);
-        actor_->GetProperty()->LightingOff();
-        actor_->SetPosition(0, 0, z_);
-        actor_->PickableOff();
-        actor_->VisibilityOff();
-        useQuadSplats(actor_);
-        renderer->AddActor(actor_);
+        spriteMapper_->SetInputData(data_);
+        spriteMapper_->ScalarVisibilityOn();
+        spriteMapper_->SetScalarModeToUsePointFieldData();
+        spriteMapper_->SelectColorArray("colors");
+        spriteMapper_->SetColorModeToDirectScalars();
+        spriteMapper_->MapDataArrayToVertexAttribute("radiusMC", "radius",
+                                                     vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+        setUpSplats(splatMapper_, 0.0);
+        setUpSplats(imageMapper_, kImageLightening);
+        sprites_->SetMapper(spriteMapper_);
+        usePointSprites(sprites_);
+        splats_->SetMapper(splatMapper_);
+        useQuadSplats(splats_);
+        for (vtkActor* a : {sprites_.Get(), splats_.Get()}) {
+            a->GetProperty()->LightingOff();
+            a->SetPosition(0, 0, z_);
+            a->PickableOff();
+            a->VisibilityOff();
+            renderer->AddActor(a);
+        }
         for (auto& a : images_) {
             a = vtkSmartPointer<vtkActor>::New();
             a->SetMapper(imageMapper_);
@@ -172,24 +260,70 @@ public:
     }
 
     void resize(int n) {
+        if (n != items_) {
+            points_->SetNumberOfPoints(n);
+            colors_->SetNumberOfTuples(n);
+            radius_->SetNumberOfTuples(n);
+            vertOffsets_->SetNumberOfValues(n + 1);
+            vertConnectivity_->SetNumberOfValues(n);
+            auto* off = vertOffsets_->GetPointer(0);
+            auto* con = vertConnectivity_->GetPointer(0);
+            for (vtkIdType i = 0; i <= n; ++i)
+                off[i] = i;
+            for (vtkIdType i = 0; i < n; ++i)
+                con[i] = i;
+            vertOffsets_->Modified();
+            vertConnectivity_->Modified();
+            verts_->SetData(vertOffsets_, vertConnectivity_);
+            resized_ = true;
+        }
         items_ = n;
-        points_->SetNumberOfPoints(n);
-        colors_->SetNumberOfTuples(n);
-        radius_->SetNumberOfTuples(n);
-        actor_->SetVisibility(n > 0);
+        lo_ = {std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity()};
+        hi_ = {-lo_[0], -lo_[1]};
+        maxRadius_ = 0;
+        radiiChanged_ = false;
     }
-    float* points() { return static_cast<vtkFloatArray*>(points_->GetData())->GetPointer(0); }
-    float* radii() { return radius_->GetPointer(0); }
-    unsigned char* colors() { return colors_->GetPointer(0); }
+    /// Disk i, between resize() and commitGeometry().
+    void set(int i, double x, double y, double r) {
+        float* p = points() + 3 * vtkIdType(i);
+        p[0] = static_cast<float>(x);
+        p[1] = static_cast<float>(y);
+        p[2] = 0.f;
+        lo_ = {std::min(lo_[0], p[0]), std::min(lo_[1], p[1])};
+        hi_ = {std::max(hi_[0], p[0]), std::max(hi_[1], p[1])};
+        const float fr = static_cast<float>(r);
+        float& old = radius_->GetPointer(0)[i];
+        if (old != fr) {
+            old = fr;
+            radiiChanged_ = true;
+        }
+        maxRadius_ = std::max(maxRadius_, fr);
+    }
     int items() const { return items_; }
+    /// Marks the centres modified; the radii (and, in setColors, the colours) only if one changed,
+    /// so that an unchanged array is not uploaded again.
     void commitGeometry() {
         points_->Modified();
-        radius_->Modified();
-        data_->Modified();
+        if (radiiChanged_ || resized_)
+            radius_->Modified();
     }
-    void commitColors() {
-        colors_->Modified();
-        data_->Modified();
+    /// Sets the colour of every disk from colorOf(i).
+    template <class ColorOf>
+    void setColors(ColorOf colorOf) {
+        bool changed = resized_;
+        unsigned char* c = colors_->GetPointer(0);
+        for (int i = 0; i < items_; ++i, c += 3) {
+            const Rgb k = colorOf(i);
+            if (c[0] != k.r || c[1] != k.g || c[2] != k.b) {
+                c[0] = k.r;
+                c[1] = k.g;
+                c[2] = k.b;
+                changed = true;
+            }
+        }
+        if (changed)
+            colors_->Modified();
+        resized_ = false;
     }
     void showImages(bool show, const Cell& cell) {
         for (std::size_t k = 0; k < images_.size(); ++k) {
@@ -199,9 +333,25 @@ public:
             images_[k]->SetVisibility(show && items_ > 0);
         }
     }
+    /// Chooses sprites or splats for a render of the world rectangle `view` {x0, y0, x1, y1} at
+    /// `pixelsPerWorld`, with points up to `maxPointSize` pixels.
+    void prepareRender(double pixelsPerWorld, const std::array<double, 4>& view,
+                       double maxPointSize) {
+        const double inset = 1 / pixelsPerWorld; // a pixel's margin against rounding at the edge
+        const bool inView = lo_[0] > view[0] + inset && lo_[1] > view[1] + inset &&
+                            hi_[0] < view[2] - inset && hi_[1] < view[3] - inset;
+        const bool sprites = inView && 2 * maxRadius_ * pixelsPerWorld <= maxPointSize;
+        sprites_->SetVisibility(items_ > 0 && sprites);
+        splats_->SetVisibility(items_ > 0 && !sprites);
+        if (sprites)
+            sprites_->GetShaderProperty()->GetVertexCustomUniforms()->SetUniformf(
+                "pixelsPerWorld", static_cast<float>(pixelsPerWorld));
+    }
 
 private:
-    void setUp(vtkPointGaussianMapper* m, double lightening) {
+    float* points() { return static_cast<vtkFloatArray*>(points_->GetData())->GetPointer(0); }
+
+    void setUpSplats(vtkPointGaussianMapper* m, double lightening) {
         m->SetInputData(data_);
         m->SetScaleArray("radius");
         m->SetScaleFactor(1.0);
@@ -216,12 +366,18 @@ private:
 
     double z_;
     int items_ = 0;
+    bool resized_ = true, radiiChanged_ = false;
+    std::array<float, 2> lo_{}, hi_{}; ///< bounding box of the centres
+    float maxRadius_ = 0;
     vtkNew<vtkPoints> points_;
     vtkNew<vtkUnsignedCharArray> colors_;
     vtkNew<vtkFloatArray> radius_;
+    vtkNew<vtkTypeInt64Array> vertOffsets_, vertConnectivity_;
+    vtkNew<vtkCellArray> verts_;
     vtkNew<vtkPolyData> data_;
-    vtkNew<vtkPointGaussianMapper> mapper_, imageMapper_;
-    vtkNew<vtkActor> actor_;
+    vtkNew<vtkPolyDataMapper> spriteMapper_;
+    vtkNew<vtkPointGaussianMapper> splatMapper_, imageMapper_;
+    vtkNew<vtkActor> sprites_, splats_;
     std::array<vtkSmartPointer<vtkActor>, 8> images_;
 };
 
@@ -281,11 +437,9 @@ public:
     float* points() { return static_cast<vtkFloatArray*>(points_->GetData())->GetPointer(0); }
     int items() const { return items_; }
 
-    /// Marks the geometry as changed so that the mapper uploads it again.
-    void commit() {
-        points_->Modified();
-        data_->Modified();
-    }
+    /// Marks the points as changed so that the mapper uploads them again (the polydata's time
+    /// follows its points and cells).
+    void commit() { points_->Modified(); }
 
     /// Shows the image copies at the cell's lattice vectors, or hides them.
     void showImages(bool show, const Cell& cell) {
@@ -344,7 +498,7 @@ inline float* put(float* p, double x, double y) {
 /// A rectangle of half width hw around the segment a -> b (4 points).
 inline float* quad(float* p, double ax, double ay, double bx, double by, double hw) {
     double ux = bx - ax, uy = by - ay;
-    const double len = std::hypot(ux, uy);
+    const double len = std::sqrt(ux * ux + uy * uy); // not hypot: several times slower
     if (len > 0) {
         ux /= len;
         uy /= len;
@@ -357,15 +511,6 @@ inline float* quad(float* p, double ax, double ay, double bx, double by, double 
     p = put(p, ax - nx, ay - ny);
     p = put(p, bx - nx, by - ny);
     return put(p, bx + nx, by + ny);
-}
-
-inline unsigned char* fill(unsigned char* c, Rgb rgb, int points) {
-    for (int k = 0; k < points; ++k) {
-        *c++ = rgb.r;
-        *c++ = rgb.g;
-        *c++ = rgb.b;
-    }
-    return c;
 }
 
 struct Segment {
@@ -419,14 +564,17 @@ struct ViewState {
 
 struct PackingView::Impl {
     PackingView* q;
-    vtkNew<vtkGenericOpenGLRenderWindow> window;
+    vtkNew<WidgetRenderWindow> window;
     vtkNew<vtkRenderer> renderer;
     vtkNew<vtkScalarBarActor> colorBar;
     vtkNew<vtkLookupTable> lut;
 
     std::unique_ptr<DiskLayer> disks;
-    std::unique_ptr<Layer> cellOutline, contacts, rattlerContacts, added, removed, overlayDisks,
-        overlayContacts, arrows;
+    std::unique_ptr<Layer> cellOutline, added, removed, overlayDisks, overlayContacts, arrows;
+    // The contact network: quads of the contact's width, or one-pixel lines for contacts drawn
+    // narrower than kContactLinePixels (what a quad that thin rasterizes to anyway, at half the
+    // primitives: under llvmpipe a thin quad costs its two triangles over its whole length).
+    std::unique_ptr<Layer> contacts, contactLines, rattlerContacts, rattlerContactLines;
 
     FramePtr frame, previous, overlay;
     DiskColoring coloring = DiskColoring::Uniform;
@@ -434,11 +582,14 @@ struct PackingView::Impl {
     Cell cell;
     std::vector<Wrapped> wrapped; ///< drawn centre of each disk, and the lattice vector removed
     double meanD = 1, maxRadius = 0.5, maxForce = 0;
-    double contactMinHalf = 0; ///< the half width floor the contact geometry was built with
+    double contactMinHalf = 0;       ///< the half width floor the contact geometry was built with
+    double contactWorldPerPixel = 0; ///< the pixel size it was built for
     DiskColoring barColoring = DiskColoring::Uniform; ///< what the colour bar shows
     double barLow = 0, barHigh = 0;
     std::vector<int> barCategories;
     std::array<double, packing::circleSides> rimCos{}, rimSin{}; ///< unit circle (dashed outlines)
+    std::vector<int> arrowDisks; ///< the disks with an arrow, kept to reuse its storage
+    double maxPointSize = 0;     ///< of the GL implementation, in pixels
 
     ViewState view;
     bool fitted = true;
@@ -481,8 +632,6 @@ struct PackingView::Impl {
 };
 
 PackingView::Impl::Impl(PackingView* owner) : q(owner) {
-    window->SetFrameBlitModeToBlitToCurrent();
-    window->SetMultiSamples(0);
     // Core-profile contexts have no wide lines: VTK draws lines wider than this with a geometry
     // shader.
     window->SetForceMaximumHardwareLineWidth(1);
@@ -504,12 +653,16 @@ PackingView::Impl::Impl(PackingView* owner) : q(owner) {
     cellOutline = std::make_unique<Layer>(renderer, 2, linePattern, true, 0.2);
     cellOutline->setColor(kCell);
     cellOutline->setLineWidth(2);
-    rattlerContacts = std::make_unique<Layer>(renderer, 4, quadPattern, false, 0.25);
-    rattlerContacts->setColor(kRattlerContact);
-    rattlerContacts->enableImages(renderer, packing::lighter(kRattlerContact, kImageLightening));
-    contacts = std::make_unique<Layer>(renderer, 4, quadPattern, false, 0.3);
-    contacts->setColor(kContact);
-    contacts->enableImages(renderer, packing::lighter(kContact, kImageLightening));
+    for (auto [layer, lines, color, z] :
+         {std::tuple{&rattlerContacts, false, kRattlerContact, 0.25},
+          std::tuple{&rattlerContactLines, true, kRattlerContact, 0.25},
+          std::tuple{&contacts, false, kContact, 0.3},
+          std::tuple{&contactLines, true, kContact, 0.3}}) {
+        *layer = std::make_unique<Layer>(renderer, lines ? 2 : 4, lines ? linePattern : quadPattern,
+                                         lines, z);
+        (*layer)->setColor(color);
+        (*layer)->enableImages(renderer, packing::lighter(color, kImageLightening));
+    }
     overlayDisks = std::make_unique<Layer>(renderer, 2, linePattern, true, 0.4);
     overlayDisks->setColor(kOverlay);
     overlayDisks->setLineWidth(2);
@@ -548,7 +701,8 @@ void PackingView::Impl::rebuildAll() {
     if (!frame || frame->size() == 0) {
         disks->resize(0);
         disks->commitGeometry();
-        for (Layer* l : {cellOutline.get(), contacts.get(), rattlerContacts.get(), added.get(),
+        for (Layer* l : {cellOutline.get(), contacts.get(), contactLines.get(),
+                         rattlerContacts.get(), rattlerContactLines.get(), added.get(),
                          removed.get(), overlayDisks.get(), overlayContacts.get(), arrows.get()}) {
             l->resize(0);
             l->commit();
@@ -581,13 +735,10 @@ void PackingView::Impl::rebuildDisks() {
     const int n = f.size();
     wrapped.resize(n);
     disks->resize(n);
-    float* p = disks->points();
-    float* r = disks->radii();
     for (int i = 0; i < n; ++i) {
         const Wrapped w = packing::wrapIntoCell(cell, f.x[i], f.y[i]);
         wrapped[i] = w;
-        p = put(p, w.x, w.y);
-        r[i] = static_cast<float>(f.diameter[i] / 2);
+        disks->set(i, w.x, w.y, f.diameter[i] / 2);
     }
     disks->commitGeometry();
 }
@@ -652,10 +803,7 @@ void PackingView::Impl::rebuildColors() {
         }
         return kDisk;
     };
-    unsigned char* c = disks->colors();
-    for (int i = 0; i < n; ++i)
-        c = fill(c, colorOf(i), 1);
-    disks->commitColors();
+    disks->setColors(colorOf);
     updateColorBar(lo, hi, categories);
 }
 
@@ -733,38 +881,54 @@ void PackingView::Impl::refit() {
 }
 
 void PackingView::Impl::scaleChanged() {
-    if (frame && frame->size() > 0 && showContacts && minimumContactHalfWidth() != contactMinHalf)
+    if (frame && frame->size() > 0 && showContacts && worldPerPixel() != contactWorldPerPixel)
         rebuildContacts();
 }
 
 void PackingView::Impl::rebuildContacts() {
+    // [backbone][drawn as a line]
+    Layer* const layers[2][2] = {{rattlerContacts.get(), rattlerContactLines.get()},
+                                 {contacts.get(), contactLines.get()}};
     if (!showContacts) {
-        contacts->resize(0);
-        rattlerContacts->resize(0);
-        contacts->commit();
-        rattlerContacts->commit();
+        for (auto& row : layers)
+            for (Layer* l : row) {
+                l->resize(0);
+                l->commit();
+            }
         return;
     }
     const Frame& f = *frame;
     contactMinHalf = minimumContactHalfWidth();
+    contactWorldPerPixel = worldPerPixel();
     maxForce = 0;
-    int backbone = 0;
     for (const auto& c : f.contacts)
-        if (c.backbone) {
+        if (c.backbone)
             maxForce = std::max(maxForce, c.force);
-            ++backbone;
+    const double lineHalf = kContactLinePixels / 2 * contactWorldPerPixel;
+    int counts[2][2] = {};
+    for (const auto& c : f.contacts)
+        ++counts[c.backbone ? 1 : 0][contactHalfWidth(c) < lineHalf ? 1 : 0];
+    float* p[2][2];
+    for (int b = 0; b < 2; ++b)
+        for (int l = 0; l < 2; ++l) {
+            layers[b][l]->resize(counts[b][l]);
+            p[b][l] = layers[b][l]->points();
         }
-    contacts->resize(backbone);
-    rattlerContacts->resize(static_cast<int>(f.contacts.size()) - backbone);
-    float* pb = contacts->points();
-    float* pr = rattlerContacts->points();
     for (const auto& c : f.contacts) {
         const Wrapped& a = wrapped[c.i];
-        float*& p = c.backbone ? pb : pr;
-        p = quad(p, a.x, a.y, a.x + c.dx, a.y + c.dy, contactHalfWidth(c));
+        const double hw = contactHalfWidth(c);
+        if (hw < lineHalf) {
+            float*& q = p[c.backbone ? 1 : 0][1];
+            q = put(q, a.x, a.y);
+            q = put(q, a.x + c.dx, a.y + c.dy);
+        } else {
+            float*& q = p[c.backbone ? 1 : 0][0];
+            q = quad(q, a.x, a.y, a.x + c.dx, a.y + c.dy, hw);
+        }
     }
-    contacts->commit();
-    rattlerContacts->commit();
+    for (auto& row : layers)
+        for (Layer* l : row)
+            l->commit();
 }
 
 void PackingView::Impl::rebuildArrows() {
@@ -775,23 +939,25 @@ void PackingView::Impl::rebuildArrows() {
         arrows->commit();
         return;
     }
-    double longest = 0;
+    auto norm2 = [&](int i) { return f.motionX[i] * f.motionX[i] + f.motionY[i] * f.motionY[i]; };
+    double longest2 = 0;
     for (int i = 0; i < n; ++i)
-        longest = std::max(longest, std::hypot(f.motionX[i], f.motionY[i]));
+        longest2 = std::max(longest2, norm2(i));
+    const double longest = std::sqrt(longest2);
     // dr/dq is in units of <sigma> per unit strain; a field below 1e-9 is zero up to rounding
     // (e.g. a perfect crystal) and is not blown up to full-length arrows.
-    std::vector<int> drawn;
+    arrowDisks.clear();
     if (longest > 1e-9)
         for (int i = 0; i < n; ++i)
-            if (std::hypot(f.motionX[i], f.motionY[i]) > 1e-12 * longest)
-                drawn.push_back(i);
-    arrows->resize(static_cast<int>(drawn.size()));
+            if (norm2(i) > 1e-24 * longest2) // |m| > 1e-12 |m|max
+                arrowDisks.push_back(i);
+    arrows->resize(static_cast<int>(arrowDisks.size()));
     const double scale = longest > 0 ? kArrowLongest * meanD / longest : 0;
     float* p = arrows->points();
-    for (int i : drawn) {
+    for (int i : arrowDisks) {
         const Wrapped& c = wrapped[i];
         const double mx = f.motionX[i] * scale, my = f.motionY[i] * scale;
-        const double len = std::hypot(mx, my);
+        const double len = std::sqrt(mx * mx + my * my);
         const double ux = mx / len, uy = my / len;
         const double head = std::min(0.25 * meanD, 0.45 * len);
         const double headHalf = 0.5 * head;
@@ -923,7 +1089,8 @@ void PackingView::Impl::rebuildOverlay() {
 void PackingView::Impl::updateImages() {
     const bool show = showImages && frame && frame->size() > 0;
     disks->showImages(show, cell);
-    for (Layer* l : {contacts.get(), rattlerContacts.get()})
+    for (Layer* l :
+         {contacts.get(), contactLines.get(), rattlerContacts.get(), rattlerContactLines.get()})
         l->showImages(show, cell);
 }
 
@@ -959,13 +1126,23 @@ void PackingView::Impl::applyCamera(const ViewState& v) {
 }
 
 void PackingView::Impl::render(const ViewState& v, int pixelWidth, int pixelHeight) {
-    window->SetSize(std::max(1, pixelWidth), std::max(1, pixelHeight));
+    const int w = std::max(1, pixelWidth), h = std::max(1, pixelHeight);
+    window->SetSize(w, h);
     applyCamera(v);
+    const double halfWidth = v.halfHeight * w / h;
+    disks->prepareRender(
+        h / (2 * v.halfHeight),
+        {v.cx - halfWidth, v.cy - v.halfHeight, v.cx + halfWidth, v.cy + v.halfHeight},
+        maxPointSize);
     // Qt changes GL state between paints: VTK's cached state is re-read, and Qt's restored after.
     vtkOpenGLState* state = window->GetState();
     state->Reset();
     state->Push();
+    // The sprites take their size from the vertex shader; VTK's state cache does not track this.
+    QOpenGLFunctions* gl = QOpenGLContext::currentContext()->functions();
+    gl->glEnable(GL_PROGRAM_POINT_SIZE);
     window->Render();
+    gl->glDisable(GL_PROGRAM_POINT_SIZE);
     state->Pop();
 }
 
@@ -997,6 +1174,8 @@ void PackingView::setDefaultSurfaceFormat() {
     f.setAlphaBufferSize(8);
     f.setDepthBufferSize(24);
     f.setStencilBufferSize(8);
+    // No multisampling: VTK draws straight into the widget's framebuffer, and under llvmpipe a
+    // multisampled one (and Qt's resolve of it every frame) costs more than drawing the packing.
     f.setSamples(0);
     QSurfaceFormat::setDefaultFormat(f);
 }
@@ -1264,7 +1443,8 @@ QImage PackingView::renderImage(QSize size) {
     makeCurrent();
     QImage image;
     {
-        QOpenGLFramebufferObject target(size);
+        // VTK draws straight into it (WidgetRenderWindow): the layers need its depth buffer.
+        QOpenGLFramebufferObject target(size, QOpenGLFramebufferObject::CombinedDepthStencil);
         target.bind();
         ViewState v;
         const double aspect = double(size.width()) / size.height();
@@ -1294,7 +1474,8 @@ int PackingView::drawnDisks() const {
     return d->disks->items();
 }
 int PackingView::drawnContacts() const {
-    return d->contacts->items() + d->rattlerContacts->items();
+    return d->contacts->items() + d->contactLines->items() + d->rattlerContacts->items() +
+           d->rattlerContactLines->items();
 }
 int PackingView::drawnArrows() const {
     return d->arrows->items();
@@ -1344,6 +1525,9 @@ void PackingView::initializeGL() {
     d->window->SetOwnContext(false);
     d->window->SetIsCurrent(true);
     d->window->InitializeFromCurrentContext();
+    float pointSizes[2] = {1, 1};
+    context()->functions()->glGetFloatv(GL_ALIASED_POINT_SIZE_RANGE, pointSizes);
+    d->maxPointSize = pointSizes[1];
     d->initialized = true;
     // The context goes away when the widget moves to another window: release VTK's resources
     // in it; initializeGL runs again on the new one.

@@ -1,14 +1,17 @@
 #pragma once
-// The packing view: a QOpenGLWidget that owns a VTK scene (vtkGenericOpenGLRenderWindow drawn into
-// the widget's framebuffer, DESIGN.md section 5; no VTK Qt module is linked) and draws one
-// immutable Frame: the disks to scale in the sheared periodic cell, optional periodic images, the
-// contact network with widths following the forces, the motion field dr/dq as arrows, the contacts
-// added and removed at the frame's last event, and optionally a second frame overlaid (the states
-// on either side of an event, as in the paper's figures Jump and Point, panel (b)).
+// The packing view: a QOpenGLWidget that owns a VTK scene (a vtkGenericOpenGLRenderWindow that
+// renders straight into the widget's framebuffer, DESIGN.md section 5; no VTK Qt module is
+// linked) and draws one immutable Frame: the disks to scale in the sheared periodic cell,
+// optional periodic images, the contact network with widths following the forces, the motion
+// field dr/dq as arrows, the contacts added and removed at the frame's last event, and optionally
+// a second frame overlaid (the states on either side of an event, as in the paper's figures Jump
+// and Point, panel (b)).
 //
-// Geometry is updated in place: one polydata for all disks, one per contact class, one for the
-// arrows, each reusing its points, cells and colour arrays from frame to frame; actors are never
-// rebuilt. What is hidden is not computed.
+// Geometry is updated in place: one polydata for all disks, two per contact class (contacts as
+// quads, and as lines where they are drawn under a pixel and a half wide), one for the arrows,
+// each reusing its points, cells and colour arrays from frame to frame; an array is marked
+// modified only when it changed, and actors are never rebuilt. What is hidden is not computed.
+// Each repaint is one VTK render.
 //
 // Requires the default QSurfaceFormat of setDefaultSurfaceFormat() set before QApplication exists,
 // and an X display (run headless under xvfb-run). Use from the GUI thread only (frames come from

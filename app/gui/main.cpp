@@ -5,10 +5,10 @@
 // runs K steps (or the demo up to its event), renders the main window to FILE and exits 0, or
 // exits non-zero with a message on any failure.
 #include "MainWindow.hpp"
+#include "PackingView.hpp"
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
-#include <QSurfaceFormat>
 #include <QTimer>
 #include <iostream>
 
@@ -17,13 +17,9 @@ const char* defaultPreset = "gamma-pressure";
 }
 
 int main(int argc, char** argv) {
-    // VTK 9.1 inside Qt 6 needs a 3.2 core profile, set before the application exists (DESIGN 5).
-    QSurfaceFormat format = QSurfaceFormat::defaultFormat();
-    format.setVersion(3, 2);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setDepthBufferSize(24);
-    format.setSamples(4);
-    QSurfaceFormat::setDefaultFormat(format);
+    // VTK 9.1 inside Qt 6 needs a 3.2 core profile, set before the application exists (DESIGN 5);
+    // the same format as the tests and benchmarks.
+    jamscope::PackingView::setDefaultSurfaceFormat();
     QApplication app(argc, argv);
     QApplication::setOrganizationName("Jamscope");
     QApplication::setApplicationName("Jamscope");

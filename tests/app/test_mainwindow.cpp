@@ -10,7 +10,6 @@
 #include <QAction>
 #include <QComboBox>
 #include <QMenuBar>
-#include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -140,10 +139,7 @@ private slots:
 };
 
 int main(int argc, char** argv) {
-    QSurfaceFormat format = QSurfaceFormat::defaultFormat();
-    format.setVersion(3, 2);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    QSurfaceFormat::setDefaultFormat(format);
+    PackingView::setDefaultSurfaceFormat(); // as the app
     QApplication app(argc, argv);
     TestMainWindow t;
     return QTest::qExec(&t, argc, argv);

@@ -1,6 +1,7 @@
 // The packing view: geometry counts against the frame, what is hidden is not built, coverage of the
 // rendered disks against the packing fraction, a reference image, event highlights, the overlay,
-// picking, zoom/pan/fit and the frame rate. Needs an X display: CI runs `xvfb-run -a ctest`.
+// picking, zoom/pan/fit and disks cut by the edge of a zoomed view. Needs an X display: CI runs
+// `xvfb-run -a ctest`. The frame rate is measured by jamscope-bench-view (docs/benchmarks.md).
 //
 // Reference images: tests/baselines/*.png. A missing reference fails the test. The rendered image
 // is always written next to the test binary (<name>.actual.png) for inspection; with
@@ -54,17 +55,18 @@ FramePtr disorderedFrame() {
     return f;
 }
 
+bool isColor(QRgb p, QColor c, int tolerance = 2) {
+    return std::abs(qRed(p) - c.red()) <= tolerance &&
+           std::abs(qGreen(p) - c.green()) <= tolerance &&
+           std::abs(qBlue(p) - c.blue()) <= tolerance;
+}
+
 int countColor(const QImage& img, QColor c, int tolerance = 2) {
     int n = 0;
     for (int y = 0; y < img.height(); ++y) {
         const QRgb* line = reinterpret_cast<const QRgb*>(img.constScanLine(y));
-        for (int x = 0; x < img.width(); ++x) {
-            const QRgb p = line[x];
-            if (std::abs(qRed(p) - c.red()) <= tolerance &&
-                std::abs(qGreen(p) - c.green()) <= tolerance &&
-                std::abs(qBlue(p) - c.blue()) <= tolerance)
-                ++n;
-        }
+        for (int x = 0; x < img.width(); ++x)
+            n += isColor(line[x], c, tolerance);
     }
     return n;
 }
@@ -210,6 +212,8 @@ private slots:
         QTest::newRow("crystal 400x400") << 0 << QSize(400, 400);
         QTest::newRow("disordered N=16 400x400") << 1 << QSize(400, 400);
         QTest::newRow("disordered N=16 640x360") << 1 << QSize(640, 360);
+        // Disks wider than the largest point sprite (255 pixels under llvmpipe): drawn as splats.
+        QTest::newRow("disordered N=16 1600x1600") << 1 << QSize(1600, 1600);
     }
     void coverageMatchesPackingFraction() {
         QFETCH(int, which);
@@ -442,11 +446,49 @@ private slots:
         QVERIFY(countColor(img, PackingView::uniformDiskColor()) > 0.1 * 320 * 240);
     }
 
-    // Frames per second of setFrame + update until the frame is swapped (what bench_view
-    // measures), in an 800x800 view with the contact network shown. The design targets are
-    // >= 60 fps at N = 1024 and >= 30 fps at N = 1e4 under Xvfb (llvmpipe), which depend on the
-    // machine and its load; the test only guards against gross regressions (drawing the disks as
-    // polygon fans, for instance, gave 3-4 fps at N = 1e4), printing the rates.
+    // A disk whose centre lies just outside a zoomed view still shows the part inside it (GL
+    // drops a point sprite whose centre is out of view; the view then draws splats), in the
+    // widget and in an exported image of the same view.
+    void drawsDisksCutByTheViewEdge() {
+        const FramePtr f = disorderedFrame();
+        showView(400, 400);
+        view->setShowContacts(false); // the disk's inside is then all disk colour
+        view->setFrame(f);
+        view->zoomBy(3, QPointF(200, 200));
+        // The disk nearest the middle of the cell: the cell's outline does not cross it.
+        const packing::Cell cell{f->Lx, f->Ly, f->gamma};
+        const double mx = (f->Lx + f->gamma * f->Lx) / 2, my = f->Ly / 2;
+        int i = -1;
+        packing::Wrapped w;
+        for (int k = 0; k < f->size(); ++k) {
+            const packing::Wrapped wk = packing::wrapIntoCell(cell, f->x[k], f->y[k]);
+            if (f->rattler[k] ||
+                (i >= 0 && std::hypot(wk.x - mx, wk.y - my) >= std::hypot(w.x - mx, w.y - my)))
+                continue;
+            i = k;
+            w = wk;
+        }
+        QVERIFY(i >= 0);
+        const double r = f->diameter[i] / 2;
+        const QPointF c0 = view->mapFromWorld({w.x, w.y});
+        const double rPx = view->mapFromWorld({w.x + r, w.y}).x() - c0.x();
+        QVERIFY(rPx > 20);
+        view->panBy(QPointF(-0.3 * rPx - c0.x(), 200 - c0.y())); // the centre 0.3 r left of view
+        const QPointF c = view->mapFromWorld({w.x, w.y});
+        QVERIFY(c.x() < 0);
+        for (const QImage& img : {view->grabFramebuffer().convertToFormat(QImage::Format_RGB32),
+                                  view->renderImage(QSize(400, 400))}) {
+            int inside = 0, disk = 0; // pixels within 0.8 r of the centre (clear of the outline)
+            for (int y = 0; y < img.height(); ++y)
+                for (int x = 0; x < img.width(); ++x)
+                    if (std::hypot(x + 0.5 - c.x(), y + 0.5 - c.y()) < 0.8 * rPx) {
+                        ++inside;
+                        disk += isColor(img.pixel(x, y), PackingView::uniformDiskColor());
+                    }
+            QVERIFY(inside > 0.2 * rPx * rPx);
+            QVERIFY2(disk > 0.95 * inside, qPrintable(QString("%1 of %2").arg(disk).arg(inside)));
+        }
+    }
 };
 
 QTEST_MAIN(TestPackingView)
