@@ -84,7 +84,23 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     buildMenus();
 
     EngineWorker* w = engine_.worker();
-    connect(w, &EngineWorker::frameReady, this, &MainWindow::onFrameReady, Qt::QueuedConnection);
+    // At most one update per display refresh: a fast engine (hundreds of steps a second at small
+    // N) would otherwise keep the GUI thread, and the rasterizer behind it, busy on frames nobody
+    // sees, and take CPU from the engine. Frames stay coalesced in the worker meanwhile.
+    frameTimer_.setSingleShot(true);
+    connect(&frameTimer_, &QTimer::timeout, this, &MainWindow::onFrameReady);
+    connect(
+        w, &EngineWorker::frameReady, this,
+        [this] {
+            if (frameTimer_.isActive())
+                return;
+            const qint64 since = lastUpdate_.isValid() ? lastUpdate_.elapsed() : refreshMs;
+            if (since >= refreshMs)
+                onFrameReady();
+            else
+                frameTimer_.start(int(refreshMs - since));
+        },
+        Qt::QueuedConnection);
     connect(w, &EngineWorker::sessionStarted, this, &MainWindow::onSessionStarted,
             Qt::QueuedConnection);
     connect(w, &EngineWorker::errorOccurred, this, &MainWindow::error, Qt::QueuedConnection);
@@ -222,6 +238,7 @@ void MainWindow::onSessionStarted(const QString& title) {
 }
 
 void MainWindow::onFrameReady() {
+    lastUpdate_.start();
     EngineWorker* w = engine_.worker();
     // The cut first: a step back after it shows in the latest frame (index <= appended_).
     long cut = w->takeHistoryCut();
@@ -257,6 +274,10 @@ void MainWindow::onFrameReady() {
         timeline_->setCurrent(latest->index);
         display(latest);
     }
+    // The plots redraw now rather than on their own timer, so that the whole window is repainted
+    // and composed once per update (with a GL widget inside, each composition is a full-window
+    // pass, about 10 ms on a software rasterizer).
+    plots_->flush();
     if (demo_) {
         if (!latest->events.empty() && latest->index > 0) {
             guide_->setHtml(demo_->explanation);

@@ -4,7 +4,9 @@
 // never runs physics: it sends commands to the engine thread and draws the frames it receives.
 #include "DemoGuide.hpp"
 #include "Engine.hpp"
+#include <QElapsedTimer>
 #include <QMainWindow>
+#include <QTimer>
 #include <optional>
 
 class QTextBrowser;
@@ -62,6 +64,9 @@ private:
     void inspectDisk(int index);
     void inspectContact(int index);
 
+    static constexpr qint64 refreshMs = 16; ///< the least time between two updates (60 Hz)
+    QTimer frameTimer_;
+    QElapsedTimer lastUpdate_;
     Engine engine_;
     PackingView* view_;
     PlotPanel* plots_;
