@@ -12,3 +12,9 @@ if(TARGET jamscope_widgets)
   add_executable(jamscope-bench-view bench_view.cpp)
   target_link_libraries(jamscope-bench-view PRIVATE jamscope_widgets Qt6::Test)
 endif()
+
+# jamscope-bench-app: engine steps per second under the window, shown and hidden (xvfb-run).
+if(TARGET jamscope_window)
+  add_executable(jamscope-bench-app bench_app.cpp)
+  target_link_libraries(jamscope-bench-app PRIVATE jamscope_window Qt6::Test)
+endif()
