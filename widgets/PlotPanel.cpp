@@ -79,6 +79,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
         it.x = new QValueAxis;
         it.y = new QValueAxis;
         it.x->setLabelFormat("%.6g");
+        it.x->setTickCount(3); // a narrow plot has room for three strain labels
         it.y->setLabelFormat("%.6g");
         it.chart->addAxis(it.x, Qt::AlignBottom);
         it.chart->addAxis(it.y, Qt::AlignLeft);
