@@ -85,7 +85,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
         it.chart->addAxis(it.y, Qt::AlignLeft);
         it.view = new QChartView(it.chart, this);
         it.view->setRenderHint(QPainter::Antialiasing);
-        it.view->setMinimumSize(240, 180);
+        it.view->setMinimumSize(180, 150);
         grid->addWidget(it.view, p / 2, p % 2);
     }
     for (int c = 0; c < curveCount; ++c) {
