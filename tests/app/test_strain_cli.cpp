@@ -2,6 +2,7 @@
 // Ctrl-C keeping everything computed so far in a valid trajectory.
 #include "ProcessRun.hpp"
 #include "io/TrajectoryFile.hpp"
+#include <QElapsedTimer>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -140,7 +141,18 @@ private slots:
         p.start(QStringLiteral(JAMSCOPE_CLI),
                 {"strain", "--preset", "crystal", "--step", "1e-6", "-o", out});
         QVERIFY(p.waitForStarted());
-        QTest::qWait(1500);
+        // Interrupt only once the run is under way (its first contact change reported, near
+        // eta = 1.9e-4): a fixed delay raced the start-up on a loaded machine.
+        p.setReadChannel(QProcess::StandardError);
+        QByteArray err;
+        QElapsedTimer clock;
+        clock.start();
+        while (!err.contains("change at") && clock.elapsed() < 120000 &&
+               p.state() == QProcess::Running) {
+            p.waitForReadyRead(1000);
+            err += p.readAllStandardError();
+        }
+        QVERIFY2(err.contains("change at"), err.constData());
         QCOMPARE(p.state(), QProcess::Running);
         ::kill(static_cast<pid_t>(p.processId()), SIGINT);
         QVERIFY(p.waitForFinished(60000));
