@@ -129,10 +129,14 @@ MinimizationReport NewtonPolish<Real>::run(Packing<Real>& p, Interaction<Real>& 
         // Near a minimum Newton's method converges quadratically. Steady slow progress means the
         // quadratic model does not hold here: near a saddle-node (a jump change about to happen)
         // or past it, where the state creeps along the ghost of a vanished minimum. FIRE decides.
+        // At the rounding floor the same slow progress is only noise: that is as converged as
+        // this precision gets (the same 100x floor rule as for a step that does not help).
         slowSteps = accepted && current > Real(0.5) * startMeasure ? slowSteps + 1 : 0;
         if (slowSteps >= 4) {
             rep.forceBalance = static_cast<double>(current);
-            rep.status = MinimizationStatus::Unstable;
+            rep.status = current < Real(100 * rep.floorEstimate)
+                             ? MinimizationStatus::PrecisionFloor
+                             : MinimizationStatus::Unstable;
             return rep;
         }
         if (!accepted) {

@@ -83,10 +83,14 @@ private slots:
     void stepYieldsExactlyOneFrame() {
         Engine e;
         e.configure(shear(1e-4), Precision::LongDouble);
-        e.loadPreset("gamma-pressure");
-        QVERIFY(waitForFrames(e, 1));
         QSignalSpy ready(e.worker(), &EngineWorker::frameReady);
+        e.loadPreset("gamma-pressure");
+        // The first frame's signal, which comes just after the frame enters the history: re-arm
+        // only after it, or it would count as the step's.
+        QVERIFY(QTest::qWaitFor([&] { return ready.count() >= 1; }, 60000));
+        QVERIFY(waitForFrames(e, 1));
         e.worker()->takeLatestFrame(); // re-arm
+        ready.clear();
         const long before = e.worker()->frameCount();
         e.step();
         QVERIFY(ready.wait(30000));

@@ -6,6 +6,7 @@
 #include "JammingGenerator.hpp"
 #include "Measurement.hpp"
 #include "Minimizer.hpp"
+#include "NewtonPolish.hpp"
 #include <QtTest>
 #include <random>
 
@@ -72,6 +73,34 @@ private slots:
         QCOMPARE(name(dr.report.status), name(MinimizationStatus::PrecisionFloor));
         QVERIFY(dr.report.forceBalance > 1e-14);
         QVERIFY(dr.report.forceBalance < 100 * dr.report.floorEstimate);
+    }
+
+    // In double the paper's 1e-14 is below the floor at N = 256: re-minimizing a slightly
+    // displaced packing stops at the floor in a few Newton steps, with the status saying so,
+    // rather than after FIRE has waited out its stall rule (20 000 steps).
+    void doubleStopsAtItsFloorWithoutStalling() {
+        auto p = generateJammed<double>(pressureSpec(256, 1e-4, 7)).packing;
+        std::mt19937_64 rng(3);
+        std::uniform_real_distribution<double> u(-1e-6, 1e-6);
+        for (int k = 0; k < p.positions.size(); ++k)
+            p.positions[k] += u(rng);
+        MinimizerSettings s;
+        s.tolerance = 1e-14;
+        const MinimizationReport r = minimize(p, s);
+        QCOMPARE(name(r.status), name(MinimizationStatus::PrecisionFloor));
+        QVERIFY(r.forceBalance < 100 * r.floorEstimate);
+        QVERIFY2(r.fireSteps < 2000, qPrintable(QString::number(r.fireSteps)));
+        // The polish alone, from states at its floor: rounding makes its progress slow, which
+        // is the floor, not a saddle or a ghost ("unstable" would send FIRE on).
+        for (const double shift : {0.0, 1e-13, 1e-12}) {
+            Packing<double> q = p;
+            for (int k = 0; k < q.positions.size(); ++k)
+                q.positions[k] += shift * u(rng) * 1e6;
+            Interaction<double> interaction;
+            const MinimizationReport polish =
+                NewtonPolish<double>(Ensemble::FixedPhi, 0).run(q, interaction, 1e-14, 50);
+            QCOMPARE(name(polish.status), name(MinimizationStatus::PrecisionFloor));
+        }
     }
 
     // The Newton polish converges quadratically near a minimum: from a FIRE state at
