@@ -127,7 +127,11 @@ MinimizationReport minimizeInEnsemble(Packing<Real>& p, Interaction<Real>& inter
         // A saddle: leave it downhill along its softest mode. Otherwise the quadratic model
         // failed here (a contact changing, or the ghost of a vanished minimum): relax further
         // with FIRE before the next polish.
-        if (!leaveSaddle(p, interaction, s))
+        // Only a balanced state can be a saddle: far above the tolerance (at the hand-over the
+        // contact set is often not yet the minimum's, and the Hessian not yet positive definite)
+        // a push along the softest mode only undoes FIRE's progress.
+        const double balanced = 1e3 * std::max(s.tolerance, r.floorEstimate);
+        if (!(r.forceBalance < balanced && leaveSaddle(p, interaction, s)))
             handOver = std::min(handOver, r.forceBalance) * 1e-2;
     }
 }

@@ -24,7 +24,8 @@ void presetWithStep(Engine& e, const QString& name, double step,
                     Precision precision = Precision::LongDouble) {
     QSignalSpy loaded(e.worker(), &EngineWorker::presetLoaded);
     e.loadPreset(name);
-    QVERIFY(loaded.wait(60000));
+    // Not loaded.wait(): the signal may come before the wait starts.
+    QVERIFY(QTest::qWaitFor([&] { return loaded.count() >= 1; }, 60000));
     SessionSettings s = loaded.first().at(1).value<SessionSettings>();
     s.step = step;
     e.configure(s, precision);
@@ -93,7 +94,8 @@ private slots:
         ready.clear();
         const long before = e.worker()->frameCount();
         e.step();
-        QVERIFY(ready.wait(30000));
+        // Not ready.wait(), which misses a signal sent before it starts waiting.
+        QVERIFY(QTest::qWaitFor([&] { return ready.count() >= 1; }, 30000));
         QTest::qWait(200); // nothing else may arrive
         QCOMPARE(ready.count(), 1);
         QCOMPARE(e.worker()->frameCount(), before + 1);
