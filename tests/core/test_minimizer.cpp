@@ -103,6 +103,23 @@ private slots:
         }
     }
 
+    // From a perturbed N = 1024 packing the polish fails at FIRE's hand-over (the contact set is
+    // not yet the minimum's), and FIRE must simply go on: a saddle escape there (a push along
+    // the softest mode of an unbalanced state) undid its progress, 43 000 FIRE steps instead of
+    // about 1 000.
+    void perturbedLargePackingNeedsNoSaddleEscape() {
+        auto p = generateJammed<double>(pressureSpec(1024, 1e-4, 1)).packing;
+        std::mt19937_64 rng(12345);
+        std::uniform_real_distribution<double> u(-1e-3, 1e-3);
+        for (int k = 0; k < p.positions.size(); ++k)
+            p.positions[k] += u(rng);
+        MinimizerSettings s;
+        s.tolerance = 1e-14;
+        const MinimizationReport r = minimize(p, s);
+        QCOMPARE(name(r.status), name(MinimizationStatus::PrecisionFloor));
+        QVERIFY2(r.fireSteps < 3000, qPrintable(QString::number(r.fireSteps)));
+    }
+
     // The Newton polish converges quadratically near a minimum: from a FIRE state at
     // sum|f| ~ 1e-7 N, a handful of steps reach the long-double floor.
     void newtonPolishConvergesQuadratically() {
