@@ -209,7 +209,23 @@ void PlotPanel::applyLabels(const Frame& f) {
     }
 }
 
+double PlotPanel::plotted(const Row& row, int curve) const {
+    return row[1 + curve] - (curve == EnergyCurve ? energyOrigin_ : 0.0);
+}
+
 void PlotPanel::addRow(const Frame& f) {
+    if (rows_.empty()) {
+        // U or H is drawn from the first frame's value: its changes (what a point or jump change
+        // does to it) are many digits below the value itself, and would not fit the axis labels.
+        energyOrigin_ = f.energy;
+        // Built by concatenation: QString::arg would read "%1₀" as "%10" (₀ has a digit value).
+        const QString& e = curveNames_[EnergyCurve];
+        const QString origin = e + QStringLiteral("₀");
+        plots_[EnergyPlot].y->setTitleText(e + QStringLiteral(" − ") + origin);
+        plots_[EnergyPlot].chart->setTitle(plots_[EnergyPlot].chart->title() +
+                                           QStringLiteral(", ") + origin + QStringLiteral(" = ") +
+                                           QString::number(f.energy, 'g', 7));
+    }
     Row row;
     row[0] = f.strain;
     row[1 + EnergyCurve] = f.energy;
@@ -229,8 +245,9 @@ void PlotPanel::addRow(const Frame& f) {
         if (prev && (*prev)[0] != row[0])
             t = std::clamp((e.strain - (*prev)[0]) / (row[0] - (*prev)[0]), 0.0, 1.0);
         for (int p = 0; p < plotCount; ++p) {
-            const int c = 1 + mainCurve[p];
-            m.y[p] = prev ? (*prev)[c] + t * (row[c] - (*prev)[c]) : row[c];
+            const int c = mainCurve[p];
+            const double y = plotted(row, c);
+            m.y[p] = prev ? plotted(*prev, c) + t * (y - plotted(*prev, c)) : y;
         }
         markers_.push_back(m);
         for (int p = 0; p < plotCount; ++p)
@@ -239,7 +256,7 @@ void PlotPanel::addRow(const Frame& f) {
     rows_.push_back(row);
     xRange_.add(row[0]);
     for (int c = 0; c < curveCount; ++c)
-        yRange_[curvePlot[c]].add(row[1 + c]);
+        yRange_[curvePlot[c]].add(plotted(row, c));
     drawLastRow();
     dirty_ = true;
 }
@@ -249,7 +266,7 @@ void PlotPanel::drawLastRow() {
     const Row& row = rows_.back();
     const bool onGrid = n % stride_ == 0;
     for (int c = 0; c < curveCount; ++c) {
-        const QPointF pt(row[0], row[1 + c]);
+        const QPointF pt(row[0], plotted(row, c));
         if (tail_)
             drawn_[c].last() = pt;
         else
@@ -269,9 +286,9 @@ void PlotPanel::redrawAll() {
         pts.clear();
         pts.reserve(static_cast<int>(n / stride_ + 2));
         for (long i = 0; i < n; i += stride_)
-            pts.append(QPointF(rows_[i][0], rows_[i][1 + c]));
+            pts.append(QPointF(rows_[i][0], plotted(rows_[i], c)));
         if (n > 0 && (n - 1) % stride_ != 0)
-            pts.append(QPointF(rows_[n - 1][0], rows_[n - 1][1 + c]));
+            pts.append(QPointF(rows_[n - 1][0], plotted(rows_[n - 1], c)));
     }
     tail_ = n > 0 && (n - 1) % stride_ != 0;
 }
@@ -392,7 +409,7 @@ void PlotPanel::truncate(long count) {
     for (const Row& row : rows_) {
         xRange_.add(row[0]);
         for (int c = 0; c < curveCount; ++c)
-            yRange_[curvePlot[c]].add(row[1 + c]);
+            yRange_[curvePlot[c]].add(plotted(row, c));
     }
     for (auto& pm : marks_)
         for (auto& m : pm)
@@ -417,8 +434,15 @@ void PlotPanel::setCurrentStrain(double strain) {
 }
 
 QString PlotPanel::hoverText(Curve curve, const QPointF& point) const {
-    return QStringLiteral("%1 = %2\n%3 = %4")
-        .arg(strainLabel_, number(point.x()), curveNames_[curve], number(point.y()));
+    const QString& name = curveNames_[curve];
+    QString y = name + QStringLiteral(" = ");
+    if (curve == EnergyCurve)
+        y += number(point.y() + energyOrigin_) + QStringLiteral(" (") + name +
+             QStringLiteral(" − ") + name + QStringLiteral("₀ = ") + number(point.y()) +
+             QStringLiteral(")");
+    else
+        y += number(point.y());
+    return QStringLiteral("%1 = %2\n").arg(strainLabel_, number(point.x())) + y;
 }
 
 void PlotPanel::showHover(int curve, const QPointF& point, bool state) {

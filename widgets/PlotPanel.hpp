@@ -112,6 +112,8 @@ private:
 
     void applyLabels(const Frame& f);
     void addRow(const Frame& f);
+    /// A row's value as drawn for this curve (U or H relative to the first frame's).
+    double plotted(const Row& row, int curve) const;
     void drawLastRow();
     void redrawAll();
     void scheduleFlush();
@@ -130,6 +132,7 @@ private:
     std::array<QString, curveCount> curveNames_;
     QString strainLabel_;
     std::vector<Row> rows_;
+    double energyOrigin_ = 0; ///< U or H of the first frame, subtracted where drawn
     std::vector<Marker> markers_;
     int stride_ = 1;
     bool tail_ = false; ///< the last drawn point is the latest frame, off the stride grid

@@ -113,7 +113,9 @@ private slots:
             QCOMPARE(panel.series(PlotPanel::Curve(c))->count(), n);
         for (int k = 0; k < n; ++k) {
             const Frame& f = *s_.frames[k];
-            QCOMPARE(panel.series(PlotPanel::EnergyCurve)->at(k), QPointF(f.strain, f.energy));
+            // U or H is drawn relative to the first frame's value.
+            QCOMPARE(panel.series(PlotPanel::EnergyCurve)->at(k),
+                     QPointF(f.strain, f.energy - s_.frames[0]->energy));
             QCOMPARE(panel.series(PlotPanel::StressCurve)->at(k).y(), f.stress);
             QCOMPARE(panel.series(PlotPanel::ModulusCurve)->at(k).y(), f.modulus);
             QCOMPARE(panel.series(PlotPanel::ModulusAffineCurve)->at(k).y(), f.modulusAffine);
@@ -203,7 +205,7 @@ private slots:
             QCOMPARE(jumps->color(), eventColor(ChangeType::Jump));
         }
         // The marker lies halfway along the segment between frames 19 and 20.
-        const double mid = (frames[19]->energy + frames[20]->energy) / 2;
+        const double mid = (frames[19]->energy + frames[20]->energy) / 2 - frames[0]->energy;
         QVERIFY(std::abs(panel.eventSeries(PlotPanel::EnergyPlot, ChangeType::Jump)->at(0).y() -
                          mid) <= 1e-12 * std::abs(mid));
         // setFrames gives the same picture.
@@ -331,6 +333,14 @@ private slots:
         }
         const QString text = panel.hoverText(PlotPanel::ModulusCurve, QPointF(0.0125, 0.0678));
         QVERIFY2(text.contains("η = 0.0125") && text.contains("G = 0.0678"), qPrintable(text));
+        // U is drawn as U - U0; hovering shows both, and the title gives U0.
+        const double u0 = s_.frames[0]->energy;
+        const QString energy = panel.hoverText(PlotPanel::EnergyCurve, QPointF(0.01, 2e-9));
+        QVERIFY2(energy.contains(QString("U = %1").arg(QString::number(u0 + 2e-9, 'g', 10))) &&
+                     energy.contains("U − U₀ = 2e-09"),
+                 qPrintable(energy));
+        QCOMPARE(panel.axisY(PlotPanel::EnergyPlot)->titleText(), QString("U − U₀"));
+        QVERIFY(panel.chart(PlotPanel::EnergyPlot)->title().contains(QString::number(u0, 'g', 7)));
         panel.clear();
         QCOMPARE(panel.cursorSeries(PlotPanel::EnergyPlot)->count(), 0);
     }
