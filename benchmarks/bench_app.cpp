@@ -56,16 +56,12 @@ SessionSettings shearSettings(double step) {
     return s;
 }
 
-bool waitUntil(const std::function<bool()>& ready, int ms) {
-    return QTest::qWaitFor(ready, ms);
-}
-
 // Loads the packing, then times run(strain + K step) from the command to the end of the run.
 Result timedRun(Engine& engine, const QString& path, long steps, double step, PackingView* view) {
     EngineWorker* w = engine.worker();
     engine.configure(shearSettings(step), Precision::LongDouble);
     engine.loadPacking(path);
-    if (!waitUntil([&] { return w->frameCount() >= 1 && !w->running(); }, 600000))
+    if (!QTest::qWaitFor([&] { return w->frameCount() >= 1 && !w->running(); }, 600000))
         return {};
     QTest::qWait(200); // the first frame drawn, shaders compiled
     const long before = w->frameCount();
@@ -77,7 +73,7 @@ Result timedRun(Engine& engine, const QString& path, long steps, double step, Pa
     clock.start();
     engine.run(w->frameAt(before - 1)->strain + steps * step * (1 - 1e-9));
     // busyChanged(true) then busyChanged(false) when the target is reached.
-    if (!waitUntil([&] { return busy.count() >= 2; }, 3600000))
+    if (!QTest::qWaitFor([&] { return busy.count() >= 2; }, 3600000))
         return {};
     const double seconds = clock.nsecsElapsed() * 1e-9;
     std::fprintf(stderr, "[run] %ld steps in %.2f s\n", w->frameCount() - before, seconds);

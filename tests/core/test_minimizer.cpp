@@ -24,6 +24,22 @@ JammingSpec pressureSpec(int n, double p, std::uint64_t seed) {
     s.seed = seed;
     return s;
 }
+// Every coordinate displaced by a uniform amount in [-amplitude, amplitude] (fixed seed).
+Packing<double> displaced(Packing<double> p, double amplitude, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-amplitude, amplitude);
+    for (int k = 0; k < p.positions.size(); ++k)
+        p.positions[k] += u(rng);
+    return p;
+}
+
+// minimize() to the paper's tolerance, which double cannot reach at N >= 256.
+MinimizationReport minimizeToPaperTolerance(Packing<double>& p) {
+    MinimizerSettings s;
+    s.tolerance = 1e-14;
+    return minimize(p, s);
+}
+
 } // namespace
 
 class TestMinimizer : public QObject {
@@ -79,23 +95,16 @@ private slots:
     // displaced packing stops at the floor in a few Newton steps, with the status saying so,
     // rather than after FIRE has waited out its stall rule (20 000 steps).
     void doubleStopsAtItsFloorWithoutStalling() {
-        auto p = generateJammed<double>(pressureSpec(256, 1e-4, 7)).packing;
-        std::mt19937_64 rng(3);
-        std::uniform_real_distribution<double> u(-1e-6, 1e-6);
-        for (int k = 0; k < p.positions.size(); ++k)
-            p.positions[k] += u(rng);
-        MinimizerSettings s;
-        s.tolerance = 1e-14;
-        const MinimizationReport r = minimize(p, s);
+        Packing<double> p =
+            displaced(generateJammed<double>(pressureSpec(256, 1e-4, 7)).packing, 1e-6, 3);
+        const MinimizationReport r = minimizeToPaperTolerance(p);
         QCOMPARE(name(r.status), name(MinimizationStatus::PrecisionFloor));
         QVERIFY(r.forceBalance < 100 * r.floorEstimate);
         QVERIFY2(r.fireSteps < 2000, qPrintable(QString::number(r.fireSteps)));
         // The polish alone, from states at its floor: rounding makes its progress slow, which
         // is the floor, not a saddle or a ghost ("unstable" would send FIRE on).
         for (const double shift : {0.0, 1e-13, 1e-12}) {
-            Packing<double> q = p;
-            for (int k = 0; k < q.positions.size(); ++k)
-                q.positions[k] += shift * u(rng) * 1e6;
+            Packing<double> q = displaced(p, shift, 4);
             Interaction<double> interaction;
             const MinimizationReport polish =
                 NewtonPolish<double>(Ensemble::FixedPhi, 0).run(q, interaction, 1e-14, 50);
@@ -108,14 +117,9 @@ private slots:
     // the softest mode of an unbalanced state) undid its progress, 43 000 FIRE steps instead of
     // about 1 000.
     void perturbedLargePackingNeedsNoSaddleEscape() {
-        auto p = generateJammed<double>(pressureSpec(1024, 1e-4, 1)).packing;
-        std::mt19937_64 rng(12345);
-        std::uniform_real_distribution<double> u(-1e-3, 1e-3);
-        for (int k = 0; k < p.positions.size(); ++k)
-            p.positions[k] += u(rng);
-        MinimizerSettings s;
-        s.tolerance = 1e-14;
-        const MinimizationReport r = minimize(p, s);
+        Packing<double> p =
+            displaced(generateJammed<double>(pressureSpec(1024, 1e-4, 1)).packing, 1e-3, 12345);
+        const MinimizationReport r = minimizeToPaperTolerance(p);
         QCOMPARE(name(r.status), name(MinimizationStatus::PrecisionFloor));
         QVERIFY2(r.fireSteps < 3000, qPrintable(QString::number(r.fireSteps)));
     }
