@@ -4,9 +4,9 @@
 // long-double fixture is the double one converted and polished again in long double. From it
 // derive a perturbed state (fixed-seed displacements, the same numbers in both types) and FIRE
 // states at the Newton hand-over level sum_i |f_i| < 1e-7 N and at 1e-10 N.
-#include "FireMinimizer.hpp"
-#include "JammingGenerator.hpp"
-#include "Minimizer.hpp"
+#include "minimization/FireMinimizer.hpp"
+#include "generation/JammingGenerator.hpp"
+#include "minimization/Minimizer.hpp"
 #include "io/PackingFile.hpp"
 #include <chrono>
 #include <cstdio>

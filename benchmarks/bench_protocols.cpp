@@ -4,9 +4,9 @@
 // configuration is one deterministic run whose accuracy matters as much as its time.
 //
 // Usage: jamscope-bench-protocols [--quick]   (prints a Markdown table)
-#include "JammingGenerator.hpp"
-#include "Preset.hpp"
-#include "StrainRun.hpp"
+#include "generation/JammingGenerator.hpp"
+#include "protocols/Preset.hpp"
+#include "protocols/StrainRun.hpp"
 #include "io/PackingFile.hpp"
 #include <chrono>
 #include <cmath>

@@ -1,27 +1,8 @@
 # The engine: no Qt here. The app, the command-line tool and the tests all link this library.
 add_library(jamscope_core STATIC
-  Box.cpp
-  ContactChange.cpp
-  ContactNetwork.cpp
-  FireMinimizer.cpp
-  Frame.cpp
-  FrameHistory.cpp
-  HexagonalCrystal.cpp
-  Interaction.cpp
-  JammingGenerator.cpp
-  LinearResponse.cpp
-  Measurement.cpp
-  Minimizer.cpp
-  NeighborList.cpp
-  NewtonPolish.cpp
-  Packing.cpp
   Precision.cpp
-  Preset.cpp
-  Protocol.cpp
-  QuasistaticProtocol.cpp
-  Session.cpp
-  Strain.cpp
-  StrainRun.cpp
+  generation/HexagonalCrystal.cpp
+  generation/JammingGenerator.cpp
   io/AtomicFile.cpp
   io/EventsFile.cpp
   io/ExtendedXyzFile.cpp
@@ -30,9 +11,28 @@ add_library(jamscope_core STATIC
   io/PackingFile.cpp
   io/ScratchFile.cpp
   io/TrajectoryFile.cpp
+  minimization/FireMinimizer.cpp
+  minimization/LinearResponse.cpp
+  minimization/Minimizer.cpp
+  minimization/NewtonPolish.cpp
+  observables/Measurement.cpp
+  packing/Box.cpp
+  packing/ContactNetwork.cpp
+  packing/Interaction.cpp
+  packing/NeighborList.cpp
+  packing/Packing.cpp
+  packing/Strain.cpp
+  protocols/ContactChange.cpp
+  protocols/Preset.cpp
+  protocols/Protocol.cpp
+  protocols/QuasistaticProtocol.cpp
+  protocols/StrainRun.cpp
+  session/Frame.cpp
+  session/FrameHistory.cpp
+  session/Session.cpp
 )
 target_include_directories(jamscope_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-set_source_files_properties(Preset.cpp PROPERTIES
+set_source_files_properties(protocols/Preset.cpp PROPERTIES
   COMPILE_DEFINITIONS JAMSCOPE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
 target_link_libraries(jamscope_core PUBLIC Eigen3::Eigen)
 # File formats (core/io): HDF5 stays private to the library except for linking.

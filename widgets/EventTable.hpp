@@ -1,9 +1,9 @@
 #pragma once
 // The contact changes of a session, one row per change: strain, type, contacts added and removed
 // (as "i–j" pairs), the jumps of the energy and of the modulus across the change, and the
-// displacement excess that classified it (core/ContactChange.hpp). Rows are tinted by type (point:
+// displacement excess that classified it (core/protocols/ContactChange.hpp). Rows are tinted by type (point:
 // blue, jump: red). Selecting a row reports the event and the frames that bracket it.
-#include "ContactChange.hpp"
+#include "protocols/ContactChange.hpp"
 #include <QAbstractTableModel>
 #include <QTableView>
 #include <vector>

@@ -16,7 +16,7 @@
 // Requires the default QSurfaceFormat of setDefaultSurfaceFormat() set before QApplication exists,
 // and an X display (run headless under xvfb-run). Use from the GUI thread only (frames come from
 // the engine thread as immutable FramePtr).
-#include "Frame.hpp"
+#include "session/Frame.hpp"
 #include <QColor>
 #include <QImage>
 #include <QOpenGLWidget>

@@ -10,7 +10,7 @@
 // needed), plus always the latest one. Appending is cheap: Qt Charts maps every point of a series
 // again whenever it changes, so the points appended are handed to the charts together, at most
 // every flushInterval ms (or at once by flush(); the inspection accessors below flush first).
-#include "Frame.hpp"
+#include "session/Frame.hpp"
 #include <QList>
 #include <QPointF>
 #include <QSize>

@@ -1,7 +1,7 @@
 #pragma once
 // Colours and symbols shared by the plots, the event table and the timeline, so that a point change
 // and a jump change look the same everywhere.
-#include "ContactChange.hpp"
+#include "protocols/ContactChange.hpp"
 #include <QColor>
 #include <QString>
 #include <string>

@@ -3,7 +3,7 @@
 // fixed pressure), the contact count against the isostatic count with the jamming state, the
 // protocol's modulus, the force balance reached, the arithmetic precision and the minimization
 // status, plus a warning when the modulus is negative (the state is unstable along the strain).
-#include "Frame.hpp"
+#include "session/Frame.hpp"
 #include <QString>
 #include <QWidget>
 

@@ -2,7 +2,7 @@
 // The session's timeline: a slider over the frames and a label, with a tick along the slider for
 // every frame that reported a contact change (point: blue, jump: red, a jump drawn over a point).
 // Moving the slider by hand (mouse, keyboard) emits scrubbed(); setting it from code does not.
-#include "ContactChange.hpp"
+#include "protocols/ContactChange.hpp"
 #include <QSlider>
 #include <QWidget>
 #include <vector>

@@ -1,9 +1,9 @@
 #include "Arguments.hpp"
 #include "Commands.hpp"
 #include "Error.hpp"
-#include "HexagonalCrystal.hpp"
-#include "Interaction.hpp"
-#include "JammingGenerator.hpp"
+#include "generation/HexagonalCrystal.hpp"
+#include "packing/Interaction.hpp"
+#include "generation/JammingGenerator.hpp"
 #include "io/Json.hpp"
 #include "io/PackingFile.hpp"
 #include <iostream>

@@ -1,6 +1,6 @@
 #pragma once
 // The `measure --json` object: the keys of DESIGN.md section 4 first, then extras.
-#include "Measurement.hpp"
+#include "observables/Measurement.hpp"
 #include "Real.hpp"
 #include "io/Json.hpp"
 

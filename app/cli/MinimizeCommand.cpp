@@ -1,7 +1,7 @@
 #include "Arguments.hpp"
 #include "Commands.hpp"
 #include "Error.hpp"
-#include "Minimizer.hpp"
+#include "minimization/Minimizer.hpp"
 #include "io/Json.hpp"
 #include "io/PackingFile.hpp"
 #include <iostream>

@@ -3,7 +3,7 @@
 // stepping, precision, and the display choices of the packing view. Emits the settings as a whole;
 // the window forwards them to the engine.
 #include "PackingView.hpp"
-#include "Session.hpp"
+#include "session/Session.hpp"
 #include <QWidget>
 
 class QCheckBox;

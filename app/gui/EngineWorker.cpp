@@ -1,6 +1,6 @@
 #include "EngineWorker.hpp"
 #include "Error.hpp"
-#include "Preset.hpp"
+#include "protocols/Preset.hpp"
 #include "io/PackingFile.hpp"
 #include <QMutexLocker>
 #include <cmath>

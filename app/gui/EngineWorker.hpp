@@ -9,11 +9,11 @@
 // immutable) to scrub back in time. If the history cannot be spilled, errorOccurred() says so once
 // per session and the frames stay in memory. Pause is not a queued command: pause() sets an atomic
 // flag that the minimizer polls, so a run stops within one minimization step.
-#include "Frame.hpp"
-#include "FrameHistory.hpp"
-#include "HexagonalCrystal.hpp"
-#include "JammingGenerator.hpp"
-#include "Session.hpp"
+#include "session/Frame.hpp"
+#include "session/FrameHistory.hpp"
+#include "generation/HexagonalCrystal.hpp"
+#include "generation/JammingGenerator.hpp"
+#include "session/Session.hpp"
 #include <QMutex>
 #include <QObject>
 #include <QString>

@@ -4,7 +4,7 @@
 #include "NewPackingDialog.hpp"
 #include "PackingView.hpp"
 #include "PlotPanel.hpp"
-#include "Preset.hpp"
+#include "protocols/Preset.hpp"
 #include "StatusPanel.hpp"
 #include "Timeline.hpp"
 #include <QAction>

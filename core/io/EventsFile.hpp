@@ -4,7 +4,7 @@
 // added and removed as disk-index pairs [i, j] (with the image offsets [n1, n2] of each in
 // added_images and removed_images), dU (the change of U, or of H at fixed pressure), dG,
 // displacement_excess, and step (the trajectory step after which it happened).
-#include "ContactChange.hpp"
+#include "protocols/ContactChange.hpp"
 #include <string>
 #include <vector>
 

@@ -19,7 +19,7 @@
 // file's diameters are kept: eta = 1, mean_diameter = mean sigma_i, delta_i = sigma_i / mean - 1.
 // alpha defaults to 2, mean_diameter to 1, seed to 0, precision to double. Only the first frame
 // is read.
-#include "Packing.hpp"
+#include "packing/Packing.hpp"
 #include "Real.hpp"
 #include <string>
 

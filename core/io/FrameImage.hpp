@@ -21,7 +21,7 @@
 //                          one after the other, in event order
 //
 // Thread-safe: HDF5 calls from here hold one process-wide mutex.
-#include "Frame.hpp"
+#include "session/Frame.hpp"
 #include <string>
 #include <string_view>
 

@@ -16,7 +16,7 @@
 // All elements are time-independent datasets. Every Real is stored with the native type of the
 // precision it was computed in (H5T_NATIVE_DOUBLE or H5T_NATIVE_LDOUBLE), so values round-trip bit
 // for bit; the box is read from the parameters, which keep gamma exact, and the edges must agree.
-#include "Packing.hpp"
+#include "packing/Packing.hpp"
 #include "Real.hpp"
 #include <string>
 

@@ -2,7 +2,7 @@
 // One entry point for packing files, choosing the format by the file name's extension:
 // .h5, .h5md, .hdf5 -> H5MD (io/H5mdFile.hpp); .xyz, .extxyz -> extended XYZ
 // (io/ExtendedXyzFile.hpp). Extensions are matched case-insensitively.
-#include "Packing.hpp"
+#include "packing/Packing.hpp"
 #include "Real.hpp"
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The trajectory of a quasistatic strain run (core/StrainRun.hpp) as an H5MD 1.1 file
+// The trajectory of a quasistatic strain run (core/protocols/StrainRun.hpp) as an H5MD 1.1 file
 // (https://www.nongnu.org/h5md/), the output of `jamscope-cli strain ... -o TRAJ.h5`.
 //
 // F frames (the run's accepted states, the initial one first) of N disks. Every element marked
@@ -33,10 +33,10 @@
 // Every Real is stored with the native type of its precision (H5T_NATIVE_DOUBLE or
 // H5T_NATIVE_LDOUBLE), as in packing files, so everything round-trips bit for bit. A frame's box is
 // read from its edges (Lx, Ly) and observables/gamma (exact), its eta from observables/eta.
-#include "Packing.hpp"
-#include "QuasistaticProtocol.hpp"
+#include "packing/Packing.hpp"
+#include "protocols/QuasistaticProtocol.hpp"
 #include "Real.hpp"
-#include "StrainRun.hpp"
+#include "protocols/StrainRun.hpp"
 #include <string>
 #include <vector>
 

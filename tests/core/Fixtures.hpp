@@ -2,12 +2,12 @@
 // Shared helpers of the core physics tests: hand-built random packings (fixed seeds, no library
 // distributions, so the numbers are the same everywhere), an independent brute-force pair search,
 // rounding-error bounds, and central differences that carry their own error estimate.
-#include "Contact.hpp"
-#include "HexagonalCrystal.hpp"
-#include "Interaction.hpp"
-#include "NeighborList.hpp"
-#include "Packing.hpp"
-#include "PowerLawRepulsion.hpp"
+#include "packing/Contact.hpp"
+#include "generation/HexagonalCrystal.hpp"
+#include "packing/Interaction.hpp"
+#include "packing/NeighborList.hpp"
+#include "packing/Packing.hpp"
+#include "packing/PowerLawRepulsion.hpp"
 #include <QByteArray>
 #include <algorithm>
 #include <cmath>

@@ -5,9 +5,9 @@
 // shearAtPressure (N = 16, p = 1e-4) has a jump near 0.0039 and a point-change pair at
 // 0.0120/0.0123.
 #include "Error.hpp"
-#include "HexagonalCrystal.hpp"
-#include "JammingGenerator.hpp"
-#include "StrainRun.hpp"
+#include "generation/HexagonalCrystal.hpp"
+#include "generation/JammingGenerator.hpp"
+#include "protocols/StrainRun.hpp"
 #include <map>
 
 namespace fixtures {

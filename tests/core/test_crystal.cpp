@@ -11,8 +11,8 @@
 // (times alpha in U); the closed forms are exact to a few eps / d. 1e-12 relative is the bound.
 #include "Error.hpp"
 #include "Fixtures.hpp"
-#include "Measurement.hpp"
-#include "Strain.hpp"
+#include "observables/Measurement.hpp"
+#include "packing/Strain.hpp"
 #include <QtTest>
 
 using namespace jamscope;

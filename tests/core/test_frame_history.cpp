@@ -4,7 +4,7 @@
 // goes with the history; an unwritable spill folder keeps every frame in memory and says why; a
 // damaged record is reported, not returned.
 #include "Error.hpp"
-#include "FrameHistory.hpp"
+#include "session/FrameHistory.hpp"
 
 #include <QTemporaryDir>
 #include <QtTest>

@@ -2,7 +2,7 @@
 // formats and precisions, files written by other tools, every kind of bad input, and the
 // no-partial-file guarantee of the writers.
 #include "Error.hpp"
-#include "HexagonalCrystal.hpp"
+#include "generation/HexagonalCrystal.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/ExtendedXyzFile.hpp"
 #include "io/H5mdFile.hpp"

@@ -1,10 +1,10 @@
 // The moduli along the quasistatic path (linear response, d2U/dq2 = d2U/dq2|a - Xi^T H^+ Xi)
 // against finite strains with re-minimization, and the motion field dr/dq against the minimized
 // positions.
-#include "JammingGenerator.hpp"
-#include "LinearResponse.hpp"
-#include "Measurement.hpp"
-#include "Minimizer.hpp"
+#include "generation/JammingGenerator.hpp"
+#include "minimization/LinearResponse.hpp"
+#include "observables/Measurement.hpp"
+#include "minimization/Minimizer.hpp"
 #include <QtTest>
 #include <random>
 

@@ -1,12 +1,12 @@
 // Minimization and the jamming generator: the paper's stopping rule sum_i |f_i| < 1e-14 (Sec. II),
 // the precision floors of DESIGN.md section 2, and every failure reported as a status.
-#include "ContactNetwork.hpp"
+#include "packing/ContactNetwork.hpp"
 #include "Error.hpp"
-#include "HexagonalCrystal.hpp"
-#include "JammingGenerator.hpp"
-#include "Measurement.hpp"
-#include "Minimizer.hpp"
-#include "NewtonPolish.hpp"
+#include "generation/HexagonalCrystal.hpp"
+#include "generation/JammingGenerator.hpp"
+#include "observables/Measurement.hpp"
+#include "minimization/Minimizer.hpp"
+#include "minimization/NewtonPolish.hpp"
 #include <QtTest>
 #include <random>
 

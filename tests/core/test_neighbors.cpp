@@ -2,10 +2,10 @@
 // touching through two images in small boxes, self-image rejection, the Verlet skin, and the
 // invariance of U, forces, contacts and measure() under translation, relabelling and lattice
 // shifts.
-#include "ContactNetwork.hpp"
+#include "packing/ContactNetwork.hpp"
 #include "Error.hpp"
 #include "Fixtures.hpp"
-#include "Measurement.hpp"
+#include "observables/Measurement.hpp"
 #include <QtTest>
 #include <map>
 

@@ -1,7 +1,7 @@
-// The interactive session (core/Session.hpp): a step back lands on a frame identical to the one
+// The interactive session (core/session/Session.hpp): a step back lands on a frame identical to the one
 // first shown for that state, and the memory for past states is bounded by historyBytes.
-#include "Preset.hpp"
-#include "Session.hpp"
+#include "protocols/Preset.hpp"
+#include "session/Session.hpp"
 #include "io/PackingFile.hpp"
 #include <QtTest>
 

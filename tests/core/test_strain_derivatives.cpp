@@ -4,9 +4,9 @@
 // the same set: the fixtures keep every pair image 0.01 from r = sigma, far beyond the steps used.
 // Error bounds as in Fixtures.hpp (Richardson truncation estimate plus rounding noise / h^k).
 #include "Fixtures.hpp"
-#include "LinearResponse.hpp"
-#include "Measurement.hpp"
-#include "Strain.hpp"
+#include "minimization/LinearResponse.hpp"
+#include "observables/Measurement.hpp"
+#include "packing/Strain.hpp"
 #include <QtTest>
 
 using namespace jamscope;

@@ -2,10 +2,10 @@
 // precisions, the H5MD structure other readers rely on (checked with the HDF5 C API alone), every
 // kind of bad input, and the no-partial-file guarantee of the writer.
 #include "Error.hpp"
-#include "HexagonalCrystal.hpp"
-#include "JammingGenerator.hpp"
-#include "QuasistaticProtocol.hpp"
-#include "StrainRun.hpp"
+#include "generation/HexagonalCrystal.hpp"
+#include "generation/JammingGenerator.hpp"
+#include "protocols/QuasistaticProtocol.hpp"
+#include "protocols/StrainRun.hpp"
 #include "io/H5mdFile.hpp"
 #include "io/Hdf5Handles.hpp"
 #include "io/TrajectoryFile.hpp"

@@ -7,11 +7,11 @@
 // is always written next to the test binary (<name>.actual.png) for inspection; with
 // JAMSCOPE_UPDATE_BASELINES=1 it is also copied over the reference (the test still fails on that
 // run if the reference was missing or differed).
-#include "HexagonalCrystal.hpp"
-#include "JammingGenerator.hpp"
+#include "generation/HexagonalCrystal.hpp"
+#include "generation/JammingGenerator.hpp"
 #include "PackingGeometry.hpp"
 #include "PackingView.hpp"
-#include "QuasistaticProtocol.hpp"
+#include "protocols/QuasistaticProtocol.hpp"
 
 #include <QApplication>
 #include <QDir>

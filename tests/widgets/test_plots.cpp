@@ -2,12 +2,12 @@
 // run: the hexagonal crystal under polydispersity strain at fixed phi (48 contacts against 31
 // isostatic, a few point changes up to eta = 0.05).
 #include "EventTable.hpp"
-#include "Frame.hpp"
-#include "HexagonalCrystal.hpp"
+#include "session/Frame.hpp"
+#include "generation/HexagonalCrystal.hpp"
 #include "PlotPanel.hpp"
 #include "PlotPanelStyle.hpp"
 #include "StatusPanel.hpp"
-#include "StrainRun.hpp"
+#include "protocols/StrainRun.hpp"
 #include "Timeline.hpp"
 
 #include <QChart>

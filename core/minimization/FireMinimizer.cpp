@@ -1,0 +1,91 @@
+#include "minimization/FireMinimizer.hpp"
+#include "minimization/NewtonPolish.hpp"
+#include "packing/Strain.hpp"
+#include <cmath>
+#include <limits>
+
+namespace jamscope {
+
+template <class Real>
+MinimizationReport FireMinimizer<Real>::run(Packing<Real>& p, Interaction<Real>& interaction,
+                                            double tolerance, long maxSteps,
+                                            const std::atomic<bool>* cancel) const {
+    MinimizationReport rep;
+    const bool boxMoves = ensemble_ == Ensemble::FixedPressure;
+    const Real pt = Real(targetPressure_);
+    Vector<Real> f, v = Vector<Real>::Zero(p.positions.size());
+    Real vBox = 0; // velocity of L = sqrt(A)
+    Real dt = Real(par_.dt), a = Real(par_.alphaStart);
+    int positive = 0;
+    const double floor = forceBalanceFloor(p);
+    rep.floorEstimate = floor;
+    double best = std::numeric_limits<double>::infinity();
+    long bestStep = 0;
+    for (long step = 0;; ++step) {
+        const std::vector<Contact<Real>> contacts = interaction.contacts(p);
+        const Real u = forcesOf(contacts, p.alpha, p.size(), f);
+        const Real A = p.box.area();
+        Real fBox = 0;
+        rep.forceBalance = static_cast<double>(forceBalance(f));
+        rep.energy = static_cast<double>(u);
+        if (boxMoves) {
+            const Real pr = virialPressure(contacts, p.alpha, A);
+            fBox = Real(2) * std::sqrt(A) * (pr - pt);
+            rep.energy = static_cast<double>(u + pt * A);
+            // The paper's measure: sum |f_i| + |dH/dLx| (dA/dLx = 2A/Lx at fixed aspect).
+            rep.forceBalance += static_cast<double>(std::abs((pt - pr) * Real(2) * A / p.box.Lx));
+        }
+        rep.fireSteps = step;
+        if (rep.forceBalance < tolerance) {
+            rep.status = MinimizationStatus::Converged;
+            return rep;
+        }
+        if (rep.forceBalance < 0.9 * best) {
+            best = rep.forceBalance;
+            bestStep = step;
+        } else if (best < 100 * floor && step - bestStep > par_.stallSteps) {
+            rep.status = MinimizationStatus::PrecisionFloor;
+            return rep;
+        }
+        if (step >= maxSteps) {
+            rep.status = MinimizationStatus::IterationLimit;
+            return rep;
+        }
+        if (cancel && (step & 63) == 0 && cancel->load(std::memory_order_relaxed)) {
+            rep.status = MinimizationStatus::Cancelled;
+            return rep;
+        }
+        const Real power = f.dot(v) + fBox * vBox;
+        if (power > 0) {
+            const Real vn = std::sqrt(v.squaredNorm() + vBox * vBox);
+            const Real fn = std::sqrt(f.squaredNorm() + fBox * fBox);
+            if (fn > 0) {
+                v = (Real(1) - a) * v + (a * vn / fn) * f;
+                vBox = (Real(1) - a) * vBox + (a * vn / fn) * fBox;
+            }
+            if (++positive > par_.nMin) {
+                dt = std::min(dt * Real(par_.fInc), Real(par_.dtMax));
+                a *= Real(par_.fAlpha);
+            }
+        } else {
+            v.setZero();
+            vBox = 0;
+            dt *= Real(par_.fDec);
+            a = Real(par_.alphaStart);
+            positive = 0;
+        }
+        // Semi-implicit Euler with unit masses, as in Bitzek et al.
+        v += dt * f;
+        p.positions += dt * v;
+        if (boxMoves) {
+            vBox += dt * fBox;
+            const Real L = std::sqrt(A), next = std::max(L + dt * vBox, Real(0.5) * L);
+            applyAffineStrain(p, Strain::Compression, next * next - A);
+        }
+    }
+}
+
+template class FireMinimizer<double>;
+template class FireMinimizer<long double>;
+
+} // namespace jamscope

@@ -1,0 +1,293 @@
+#include "minimization/LinearResponse.hpp"
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <limits>
+
+namespace jamscope {
+
+template <class Real>
+AffineDerivatives<Real> affineDerivatives(const std::vector<Contact<Real>>& contacts,
+                                          const StrainRates<Real>& rates, Real alpha, int n) {
+    const PowerLawRepulsion<Real> v(alpha);
+    AffineDerivatives<Real> a;
+    a.xi.setZero(2 * n);
+    for (const auto& c : contacts) {
+        const PairTerms<Real> t = v.evaluate(c.r, c.sigma);
+        const Vec2<Real> nhat = c.d / c.r;
+        const Vec2<Real> g = t.ur * nhat;
+        const Mat2<Real> K = contactStiffness(c, t);
+        const Vec2<Real> d1 = rates.M1 * c.d, d2 = rates.M2 * c.d;
+        const Real s1 = (rates.sigma1[c.pair.i] + rates.sigma1[c.pair.j]) / Real(2);
+        const Real s2 = (rates.sigma2[c.pair.i] + rates.sigma2[c.pair.j]) / Real(2);
+        a.first += g.dot(d1) + t.us * s1;
+        a.second += d1.dot(K * d1) + g.dot(d2) + Real(2) * t.urs * nhat.dot(d1) * s1 +
+                    t.uss * s1 * s1 + t.us * s2;
+        // d/dd of dU/dq; d = r_j - r_i + image, so it enters j with + and i with -.
+        const Vec2<Real> x = K * d1 + rates.M1.transpose() * g + t.urs * s1 * nhat;
+        a.xi.template segment<2>(2 * c.pair.j) += x;
+        a.xi.template segment<2>(2 * c.pair.i) -= x;
+    }
+    return a;
+}
+
+template <class Real>
+Real mixedAffineSecond(const std::vector<Contact<Real>>& contacts, const StrainRates<Real>& a,
+                       const StrainRates<Real>& b, Real alpha) {
+    const PowerLawRepulsion<Real> v(alpha);
+    Real sum = 0;
+    for (const auto& c : contacts) {
+        const PairTerms<Real> t = v.evaluate(c.r, c.sigma);
+        const Vec2<Real> nhat = c.d / c.r;
+        const Mat2<Real> K = contactStiffness(c, t);
+        const Vec2<Real> da = a.M1 * c.d, db = b.M1 * c.d, dab = a.M1 * (b.M1 * c.d);
+        const Real sa = (a.sigma1[c.pair.i] + a.sigma1[c.pair.j]) / Real(2);
+        const Real sb = (b.sigma1[c.pair.i] + b.sigma1[c.pair.j]) / Real(2);
+        sum += da.dot(K * db) + t.ur * nhat.dot(dab) +
+               t.urs * (nhat.dot(da) * sb + nhat.dot(db) * sa) + t.uss * sa * sb;
+    }
+    return sum;
+}
+
+template <class Real>
+struct LinearResponse<Real>::Solver {
+    SparseMatrix<Real> matrix;
+    Eigen::SimplicialLDLT<SparseMatrix<Real>> ldlt;
+};
+
+template <class Real>
+LinearResponse<Real>::~LinearResponse() = default;
+template <class Real>
+LinearResponse<Real>::LinearResponse(LinearResponse&&) noexcept = default;
+
+template <class Real>
+LinearResponse<Real>::LinearResponse(const Packing<Real>& p, const ContactNetwork<Real>& network,
+                                     Ensemble ensemble)
+    : packing_(p), network_(network), ensemble_(ensemble), solver_(std::make_unique<Solver>()) {
+    const int n = p.size();
+    // Backbone coordinates: non-rattlers, less the first one (held to remove translations).
+    std::vector<int> index(2 * n, -1);
+    bool held = false;
+    for (int i = 0; i < n; ++i) {
+        if (network.isRattler(i))
+            continue;
+        if (!held) {
+            held = true;
+            continue;
+        }
+        for (int a = 0; a < 2; ++a) {
+            index[2 * i + a] = static_cast<int>(dof_.size());
+            dof_.push_back(2 * i + a);
+        }
+    }
+    if (dof_.empty()) {
+        stable_ = network.nonRattlerCount() == 0; // no backbone: nothing to relax
+        return;
+    }
+    const SparseMatrix<Real> full = hessianOf(network.backbone(), p.alpha, n);
+    std::vector<Eigen::Triplet<Real>> t;
+    for (int col = 0; col < full.outerSize(); ++col)
+        for (typename SparseMatrix<Real>::InnerIterator it(full, col); it; ++it) {
+            const int r = index[it.row()], c = index[it.col()];
+            if (r >= 0 && c >= 0)
+                t.emplace_back(r, c, it.value());
+        }
+    int m = static_cast<int>(dof_.size());
+    if (ensemble == Ensemble::FixedPressure) {
+        // The box row: Xi_A = d2U/dr dA and d2U/dA2, both over the backbone.
+        const AffineDerivatives<Real> box =
+            affineDerivatives(network.backbone(), strainRates(p, Strain::Compression), p.alpha, n);
+        boxRow_ = m++;
+        for (int k = 0; k < boxRow_; ++k) {
+            t.emplace_back(k, boxRow_, box.xi[dof_[k]]);
+            t.emplace_back(boxRow_, k, box.xi[dof_[k]]);
+        }
+        t.emplace_back(boxRow_, boxRow_, box.second);
+    }
+    SparseMatrix<Real> h(m, m);
+    h.setFromTriplets(t.begin(), t.end());
+    solver_->matrix = h;
+    solver_->ldlt.compute(h);
+    if (solver_->ldlt.info() != Eigen::Success)
+        return;
+    // A stable minimum has a positive definite backbone Hessian: every pivot of D is positive. A
+    // pivot at rounding level means a floppy mode (unjammed or a mechanism).
+    const auto& D = solver_->ldlt.vectorD();
+    const Real largest = D.cwiseAbs().maxCoeff();
+    const Real floor = largest * Real(m) * std::numeric_limits<Real>::epsilon() * Real(16);
+    stable_ = D.minCoeff() > floor;
+}
+
+template <class Real>
+Vector<Real> LinearResponse<Real>::solve(const Vector<Real>& b, Real bBox, Real* xBox) const {
+    const int n = packing_.size();
+    Vector<Real> x = Vector<Real>::Zero(2 * n);
+    if (xBox)
+        *xBox = 0;
+    if (dof_.empty())
+        return x;
+    if (!stable_) {
+        x.setConstant(std::numeric_limits<Real>::quiet_NaN());
+        if (xBox)
+            *xBox = std::numeric_limits<Real>::quiet_NaN();
+        return x;
+    }
+    const int m = static_cast<int>(dof_.size()) + (boxRow_ >= 0 ? 1 : 0);
+    Vector<Real> rhs(m);
+    for (std::size_t k = 0; k < dof_.size(); ++k)
+        rhs[k] = b[dof_[k]];
+    if (boxRow_ >= 0)
+        rhs[boxRow_] = bBox;
+    const Vector<Real> y = solver_->ldlt.solve(rhs);
+    for (std::size_t k = 0; k < dof_.size(); ++k)
+        x[dof_[k]] = y[k];
+    if (xBox && boxRow_ >= 0)
+        *xBox = y[boxRow_];
+    // Remove the mean translation of the backbone (the held disk fixed it arbitrarily).
+    Vec2<Real> mean = Vec2<Real>::Zero();
+    for (int i = 0; i < n; ++i)
+        if (!network_.isRattler(i))
+            mean += x.template segment<2>(2 * i);
+    mean /= Real(network_.nonRattlerCount());
+    for (int i = 0; i < n; ++i)
+        if (!network_.isRattler(i))
+            x.template segment<2>(2 * i) -= mean;
+    return x;
+}
+
+namespace {
+
+template <class Real>
+using DenseMatrix = Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic>;
+
+// The lowest eigenpair of a symmetric sparse matrix by shift-and-invert: factor H - s I with a
+// shift s below the lowest eigenvalue (Sylvester's law of inertia: H - s I has as many negative
+// LDL^T pivots as H has eigenvalues below s), then inverse iteration converges to the eigenvalue
+// nearest s, the lowest, at the rate (l1 - s) / (l2 - s). The shift starts just below zero (the
+// states asked about are at or past a loss of stability) and moves down until no pivot is
+// negative, then back up by bisection on the inertia so that l1 - s is small. Returns false if
+// no shift could be factored.
+template <class Real>
+bool lowestEigenpair(const SparseMatrix<Real>& h, Real& lambda, Vector<Real>& v) {
+    const int m = static_cast<int>(h.rows());
+    const Real scale = h.diagonal().cwiseAbs().maxCoeff();
+    if (!(scale > 0))
+        return false;
+    SparseMatrix<Real> identity(m, m);
+    identity.setIdentity();
+    Eigen::SimplicialLDLT<SparseMatrix<Real>> ldlt;
+    ldlt.analyzePattern(h);
+    // Factors h - s I; the number of negative pivots, or -1 if the factorization failed.
+    auto below = [&](Real shift) {
+        ldlt.factorize(h - shift * identity);
+        if (ldlt.info() != Eigen::Success)
+            return -1;
+        const auto& d = ldlt.vectorD();
+        return static_cast<int>((d.array() < Real(0)).count() + (d.array() == Real(0)).count());
+    };
+    Real lo = -Real(1e-6) * scale, hi = 0;
+    int tries = 0;
+    for (int count = below(lo); count != 0; count = below(lo)) {
+        if (++tries > 60)
+            return false;
+        hi = lo;
+        lo *= 4;
+    }
+    // l1 in [lo, hi]: bisect towards it while hi is a known upper bound (or zero).
+    for (int k = 0; k < 6 && hi < 0; ++k) {
+        const Real mid = (lo + hi) / 2;
+        if (below(mid) == 0)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    if (below(lo) != 0)
+        return false;
+    // A fixed start (the same answer every run), not orthogonal to any mode in practice.
+    v.resize(m);
+    for (int k = 0; k < m; ++k)
+        v[k] = Real(1) + Real(0.5) * std::sin(Real(1.3) * Real(k) + Real(0.7));
+    v.normalize();
+    const Real tolerance = std::sqrt(std::numeric_limits<Real>::epsilon());
+    for (int it = 0; it < 500; ++it) {
+        Vector<Real> w = ldlt.solve(v);
+        w.normalize();
+        if (w.dot(v) < 0)
+            w = -w;
+        const Real change = (w - v).norm();
+        v = std::move(w);
+        if (change < tolerance)
+            break;
+    }
+    lambda = v.dot(h * v);
+    return true;
+}
+
+} // namespace
+
+template <class Real>
+Vector<Real> LinearResponse<Real>::softestMode(Real* boxEntry, Real* eigenvalue,
+                                               SoftestModeMethod method) const {
+    const SparseMatrix<Real>& h = solver_->matrix;
+    const int m = static_cast<int>(h.rows());
+    if (m == 0)
+        return {};
+    if (method == SoftestModeMethod::Automatic)
+        method = m <= 200 ? SoftestModeMethod::Dense : SoftestModeMethod::ShiftInvert;
+    Vector<Real> v;
+    Real lambda = 0;
+    if (method == SoftestModeMethod::Dense) {
+        const Eigen::SelfAdjointEigenSolver<DenseMatrix<Real>> es{DenseMatrix<Real>(h)};
+        v = es.eigenvectors().col(0);
+        lambda = es.eigenvalues()[0];
+    } else if (!lowestEigenpair(h, lambda, v)) {
+        return {};
+    }
+    Vector<Real> x = Vector<Real>::Zero(2 * packing_.size());
+    for (std::size_t k = 0; k < dof_.size(); ++k)
+        x[dof_[k]] = v[k];
+    if (boxEntry)
+        *boxEntry = boxRow_ >= 0 ? v[boxRow_] : Real(0);
+    if (eigenvalue)
+        *eigenvalue = lambda;
+    return x;
+}
+
+template <class Real>
+StrainResponse<Real> LinearResponse<Real>::respond(Strain s) const {
+    return respond(strainRates(packing_, s));
+}
+
+template <class Real>
+StrainResponse<Real> LinearResponse<Real>::respond(const StrainRates<Real>& rates) const {
+    const int n = packing_.size();
+    StrainResponse<Real> out;
+    out.first = affineDerivatives(network_.contacts(), rates, packing_.alpha, n).first;
+    const AffineDerivatives<Real> a =
+        affineDerivatives(network_.backbone(), rates, packing_.alpha, n);
+    out.affine = a.second;
+    Real mixed = 0, xBox = 0;
+    if (boxRow_ >= 0)
+        mixed = mixedAffineSecond(network_.backbone(), rates,
+                                  strainRates(packing_, Strain::Compression), packing_.alpha);
+    const Vector<Real> x = solve(a.xi, mixed, &xBox);
+    // Xi has no component along a translation, so Xi.x does not depend on the removed mean.
+    out.total = a.second - a.xi.dot(x) - mixed * xBox;
+    out.motion = -x;
+    out.boxRate = -xBox;
+    return out;
+}
+
+template AffineDerivatives<double> affineDerivatives(const std::vector<Contact<double>>&,
+                                                     const StrainRates<double>&, double, int);
+template AffineDerivatives<long double> affineDerivatives(const std::vector<Contact<long double>>&,
+                                                          const StrainRates<long double>&,
+                                                          long double, int);
+template double mixedAffineSecond(const std::vector<Contact<double>>&, const StrainRates<double>&,
+                                  const StrainRates<double>&, double);
+template long double mixedAffineSecond(const std::vector<Contact<long double>>&,
+                                       const StrainRates<long double>&,
+                                       const StrainRates<long double>&, long double);
+template class LinearResponse<double>;
+template class LinearResponse<long double>;
+
+} // namespace jamscope

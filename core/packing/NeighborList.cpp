@@ -1,0 +1,220 @@
+#include "packing/NeighborList.hpp"
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <tuple>
+
+namespace jamscope {
+
+bool PairImage::operator<(const PairImage& o) const {
+    return std::tie(i, j, n1, n2) < std::tie(o.i, o.j, o.n1, o.n2);
+}
+
+namespace {
+
+// The cell in the reduced basis a1, a2' = a2 - k a1 with k = round(gamma), which keeps the cell as
+// close to rectangular as the strain allows. Offsets found here are converted back to (a1, a2).
+template <class Real>
+struct ReducedCell {
+    Real Lx, Ly, g; // g = gamma - k
+    int k;
+    Real width1, width2; // distances between opposite cell faces
+    explicit ReducedCell(const Box<Real>& b) : Lx(b.Lx), Ly(b.Ly) {
+        k = static_cast<int>(std::floor(b.gamma + Real(0.5)));
+        g = b.gamma - Real(k);
+        width1 = Lx * Ly / std::sqrt(g * g * Lx * Lx + Ly * Ly);
+        width2 = Ly;
+    }
+    Vec2<Real> fractional(Real x, Real y) const {
+        const Real s2 = y / Ly;
+        return {(x - g * Lx * s2) / Lx, s2};
+    }
+    Real distance2(const Vec2<Real>& ds) const {
+        const Real dx = Lx * (ds.x() + g * ds.y());
+        const Real dy = Ly * ds.y();
+        return dx * dx + dy * dy;
+    }
+    PairImage toOriginal(int i, int j, int m1, int m2) const { return {i, j, m1 - k * m2, m2}; }
+};
+
+template <class Real>
+struct Wrapped {
+    std::vector<Vec2<Real>> s; // fractional coordinates in [0, 1)
+    std::vector<std::array<int, 2>> shift;
+};
+
+template <class Real>
+Wrapped<Real> wrap(const Packing<Real>& p, const ReducedCell<Real>& c) {
+    Wrapped<Real> w;
+    w.s.resize(p.size());
+    w.shift.resize(p.size());
+    for (int i = 0; i < p.size(); ++i) {
+        Vec2<Real> s = c.fractional(p.positions[2 * i], p.positions[2 * i + 1]);
+        const Real f1 = std::floor(s.x()), f2 = std::floor(s.y());
+        s.x() -= f1;
+        s.y() -= f2;
+        int k1 = static_cast<int>(f1), k2 = static_cast<int>(f2);
+        // Rounding can put a coordinate exactly at 1: that is 0 in the next cell over.
+        if (s.x() >= Real(1)) {
+            s.x() = 0;
+            ++k1;
+        }
+        if (s.y() >= Real(1)) {
+            s.y() = 0;
+            ++k2;
+        }
+        w.s[i] = s;
+        w.shift[i] = {k1, k2};
+    }
+    return w;
+}
+
+template <class Real>
+Real cutoff(const Packing<Real>& p, Real range) {
+    return p.maxDiameter() + range;
+}
+
+// Adds the pair image if it is within range; m is the image offset between the wrapped positions.
+template <class Real>
+void consider(const Packing<Real>& p, const ReducedCell<Real>& c, const Wrapped<Real>& w,
+              Real range, int i, int j, int m1, int m2, std::vector<PairImage>& out) {
+    const Vec2<Real> ds(w.s[j].x() + Real(m1) - w.s[i].x(), w.s[j].y() + Real(m2) - w.s[i].y());
+    const Real reach = p.pairDiameter(i, j) + range;
+    if (c.distance2(ds) >= reach * reach)
+        return;
+    const int n1 = m1 - w.shift[j][0] + w.shift[i][0];
+    const int n2 = m2 - w.shift[j][1] + w.shift[i][1];
+    out.push_back(c.toOriginal(i, j, n1, n2));
+}
+
+template <class Real>
+void allImages(const Packing<Real>& p, const ReducedCell<Real>& c, const Wrapped<Real>& w,
+               Real range, std::vector<PairImage>& out) {
+    const Real rc = cutoff(p, range);
+    const Real r1 = rc / c.width1, r2 = rc / c.width2;
+    for (int i = 0; i < p.size(); ++i)
+        for (int j = i + 1; j < p.size(); ++j) {
+            const Real d1 = w.s[j].x() - w.s[i].x(), d2 = w.s[j].y() - w.s[i].y();
+            const int lo2 = static_cast<int>(std::ceil(-d2 - r2)),
+                      hi2 = static_cast<int>(std::floor(-d2 + r2));
+            const int lo1 = static_cast<int>(std::ceil(-d1 - r1)),
+                      hi1 = static_cast<int>(std::floor(-d1 + r1));
+            for (int m2 = lo2; m2 <= hi2; ++m2)
+                for (int m1 = lo1; m1 <= hi1; ++m1)
+                    consider(p, c, w, range, i, j, m1, m2, out);
+        }
+}
+
+template <class Real>
+void cellList(const Packing<Real>& p, const ReducedCell<Real>& c, const Wrapped<Real>& w,
+              Real range, std::vector<PairImage>& out) {
+    const Real rc = cutoff(p, range);
+    const int n1 = static_cast<int>(c.width1 / rc), n2 = static_cast<int>(c.width2 / rc);
+    // Bucket the disks by cell (counting sort: head offsets, then members).
+    const int cells = n1 * n2;
+    std::vector<int> cellOf(p.size()), start(cells + 1, 0), members(p.size());
+    for (int i = 0; i < p.size(); ++i) {
+        const int a = std::min(static_cast<int>(w.s[i].x() * Real(n1)), n1 - 1);
+        const int b = std::min(static_cast<int>(w.s[i].y() * Real(n2)), n2 - 1);
+        cellOf[i] = a + n1 * b;
+        ++start[cellOf[i] + 1];
+    }
+    for (int k = 0; k < cells; ++k)
+        start[k + 1] += start[k];
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int i = 0; i < p.size(); ++i)
+        members[fill[cellOf[i]]++] = i;
+
+    for (int i = 0; i < p.size(); ++i) {
+        const int a = cellOf[i] % n1, b = cellOf[i] / n1;
+        for (int db = -1; db <= 1; ++db)
+            for (int da = -1; da <= 1; ++da) {
+                int ca = a + da, cb = b + db, m1 = 0, m2 = 0;
+                if (ca < 0) {
+                    ca += n1;
+                    m1 = -1;
+                }
+                if (ca >= n1) {
+                    ca -= n1;
+                    m1 = 1;
+                }
+                if (cb < 0) {
+                    cb += n2;
+                    m2 = -1;
+                }
+                if (cb >= n2) {
+                    cb -= n2;
+                    m2 = 1;
+                }
+                const int cell = ca + n1 * cb;
+                for (int k = start[cell]; k < start[cell + 1]; ++k) {
+                    const int j = members[k];
+                    if (j > i)
+                        consider(p, c, w, range, i, j, m1, m2, out);
+                }
+            }
+    }
+}
+
+} // namespace
+
+template <class Real>
+bool cellListApplies(const Packing<Real>& p, Real range) {
+    const ReducedCell<Real> c(p.box);
+    const Real rc = cutoff(p, range);
+    return c.width1 >= Real(3) * rc && c.width2 >= Real(3) * rc;
+}
+
+template <class Real>
+std::vector<PairImage> findPairs(const Packing<Real>& p, Real range, NeighborMethod method) {
+    const ReducedCell<Real> c(p.box);
+    const Wrapped<Real> w = wrap(p, c);
+    std::vector<PairImage> out;
+    const bool cells = method == NeighborMethod::CellList ||
+                       (method == NeighborMethod::Auto && cellListApplies(p, range));
+    if (cells && cellListApplies(p, range))
+        cellList(p, c, w, range, out);
+    else
+        allImages(p, c, w, range, out);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+template <class Real>
+bool NeighborList<Real>::valid(const Packing<Real>& p) const {
+    if (!built_ || p.box != box_ || p.eta != eta_ || p.meanDiameter != meanDiameter_ ||
+        p.positions.size() != reference_.size() || p.delta.size() != delta_.size() ||
+        p.delta != delta_)
+        return false;
+    Real worst = 0;
+    for (int i = 0; i < p.size(); ++i) {
+        const Real dx = p.positions[2 * i] - reference_[2 * i];
+        const Real dy = p.positions[2 * i + 1] - reference_[2 * i + 1];
+        worst = std::max(worst, dx * dx + dy * dy);
+    }
+    return Real(4) * worst < skin_ * skin_;
+}
+
+template <class Real>
+const std::vector<PairImage>& NeighborList<Real>::update(const Packing<Real>& p) {
+    if (valid(p))
+        return pairs_;
+    pairs_ = findPairs(p, skin_);
+    box_ = p.box;
+    eta_ = p.eta;
+    meanDiameter_ = p.meanDiameter;
+    delta_ = p.delta;
+    reference_ = p.positions;
+    built_ = true;
+    ++rebuilds_;
+    return pairs_;
+}
+
+template std::vector<PairImage> findPairs(const Packing<double>&, double, NeighborMethod);
+template std::vector<PairImage> findPairs(const Packing<long double>&, long double, NeighborMethod);
+template bool cellListApplies(const Packing<double>&, double);
+template bool cellListApplies(const Packing<long double>&, long double);
+template class NeighborList<double>;
+template class NeighborList<long double>;
+
+} // namespace jamscope

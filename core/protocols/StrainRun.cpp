@@ -1,0 +1,201 @@
+#include "protocols/StrainRun.hpp"
+#include "Error.hpp"
+#include <cmath>
+
+namespace jamscope {
+
+void RunSettings::validate() const {
+    if (!std::isfinite(target))
+        throw BadInput("the target strain (--to) must be finite");
+    if (!(std::isfinite(step) && step > 0))
+        throw BadInput("the strain step must be finite and > 0");
+    if (!(refine > 0) || !(maxStep > 0) || !(minStep > 0) || !(predictionTolerance > 0))
+        throw BadInput("refinement width, step limits and prediction tolerance must be > 0");
+}
+
+namespace {
+
+template <class Real>
+struct Side {
+    Packing<Real> state;
+    StateRecord<Real> record;
+};
+
+template <class Real>
+class Runner {
+public:
+    Runner(QuasistaticProtocol<Real>& protocol, const RunSettings& s, const RunCallbacks<Real>& cb)
+        : protocol_(protocol), s_(s), cb_(cb) {}
+
+    // A step that makes the packing invalid (eta giving a diameter <= 0, a box smaller than a
+    // disk) ends the run with the reason; every state computed so far is kept.
+    RunResult<Real> run() {
+        try {
+            return steps();
+        } catch (const BadInput& e) {
+            return stop(e.what());
+        }
+    }
+
+private:
+    RunResult<Real> steps() {
+        result_.records.push_back(protocol_.record());
+        result_.states.push_back(protocol_.state());
+        const double start = protocol_.strain();
+        const double direction = s_.target >= start ? 1.0 : -1.0;
+        double dq = s_.step;
+        const double eps = 1e-15 * std::max(1.0, std::abs(s_.target));
+        for (long k = 0; direction * (s_.target - protocol_.strain()) > eps; ++k) {
+            if (k >= s_.maxSteps)
+                return stop("step limit reached");
+            if (cancelled())
+                return cancel();
+            const double q = protocol_.strain();
+            const double h = direction * std::min(dq, direction * (s_.target - q));
+            Side<Real> next;
+            if (!minimized(Side<Real>{protocol_.state(), protocol_.record()}, h, next))
+                return stop("minimization failed: " + toString(next.record.status));
+            const bool changed = next.record.network != protocol_.record().network;
+            if (s_.adaptive && !changed) {
+                const double error = predictionError(next, h);
+                if (error > s_.predictionTolerance && std::abs(h) > s_.minStep) {
+                    dq = std::abs(h) / 2; // a hidden change or too much curvature: retry
+                    continue;
+                }
+                if (error < s_.predictionTolerance / 4)
+                    dq = std::min(2 * std::abs(h), s_.maxStep);
+            }
+            if (changed) {
+                if (!locate(Side<Real>{protocol_.state(), protocol_.record()}, next))
+                    return cancelled() ? cancel()
+                                       : stop("minimization failed while refining: " +
+                                              toString(report_.status));
+                if (s_.adaptive)
+                    dq = s_.step;
+            }
+            protocol_.accept(next.state, next.record);
+            result_.records.push_back(protocol_.record());
+            result_.states.push_back(protocol_.state());
+            if (cb_.onStep)
+                cb_.onStep(protocol_.record(), protocol_.state());
+        }
+        return std::move(result_);
+    }
+
+    bool cancelled() const { return s_.cancel && s_.cancel->load(std::memory_order_relaxed); }
+    RunResult<Real> stop(const std::string& why) {
+        result_.stopReason = why;
+        return std::move(result_);
+    }
+    RunResult<Real> cancel() {
+        result_.cancelled = true;
+        return stop("cancelled");
+    }
+
+    // The minimized state at strain(from) + h; false if the minimization did not succeed.
+    bool minimized(const Side<Real>& from, double h, Side<Real>& out) {
+        out.state = protocol_.stepFrom(from.state, h, &report_, &from.record);
+        ++result_.minimizations;
+        out.record = protocol_.analyze(out.state, report_);
+        return report_.status == MinimizationStatus::Converged ||
+               report_.status == MinimizationStatus::PrecisionFloor;
+    }
+
+    double predictionError(const Side<Real>& next, double h) const {
+        const Packing<Real> guess = protocol_.predict(protocol_.state(), protocol_.record(), h);
+        const int n = guess.size();
+        Vec2<Real> mean = Vec2<Real>::Zero();
+        int used = 0;
+        for (int i = 0; i < n; ++i)
+            if (!protocol_.record().rattler[i] && !next.record.rattler[i]) {
+                mean += next.state.position(i) - guess.position(i);
+                ++used;
+            }
+        if (used == 0)
+            return 0;
+        mean /= Real(used);
+        Real worst = 0, scale = 0;
+        const Vector<Real>& v = protocol_.record().motion;
+        for (int i = 0; i < n; ++i)
+            if (!protocol_.record().rattler[i] && !next.record.rattler[i]) {
+                worst = std::max(worst, (next.state.position(i) - guess.position(i) - mean).norm());
+                scale = std::max(scale, v.template segment<2>(2 * i).norm());
+            }
+        // Relative to the predicted motion; the floor keeps a state that hardly moves from
+        // dividing by zero.
+        const Real predicted =
+            std::max(Real(std::abs(h)) * scale, Real(1e-12) * guess.meanDiameter);
+        return static_cast<double>(worst / predicted);
+    }
+
+    // Bisects every change between a and b (whose networks differ) down to the refinement width.
+    // After each change the path goes on from the state just past it, so that the state at the
+    // end of the step (returned in b) is the one the quasistatic path reaches: after a jump the
+    // disks settle from where the old minimum vanished, not from wherever the step began.
+    bool locate(Side<Real> a, Side<Real>& b) {
+        const double width = std::min(s_.refine, classificationWidth);
+        const double end = b.record.strain;
+        while (a.record.network != b.record.network) {
+            Side<Real> lo = a, hi = b;
+            while (std::abs(hi.record.strain - lo.record.strain) > width) {
+                if (cancelled())
+                    return false;
+                const double mid = lo.record.strain + (hi.record.strain - lo.record.strain) / 2;
+                if (mid == lo.record.strain || mid == hi.record.strain)
+                    break; // the floating-point floor of the strain
+                Side<Real> m;
+                if (!minimized(lo, mid - lo.record.strain, m))
+                    return false;
+                (m.record.network == lo.record.network ? lo : hi) = std::move(m);
+            }
+            if (hi.record.strain == end) {
+                // The change was only ever seen at the end of the step, reached from further
+                // back; near a fold that path can cross into the next basin early. Confirm it
+                // from the bracket's lower side.
+                Side<Real> m;
+                if (!minimized(lo, end - lo.record.strain, m))
+                    return false;
+                if (m.record.network == lo.record.network) {
+                    b = std::move(m);
+                    return true;
+                }
+                hi = std::move(m);
+            }
+            ContactChange c = describeChange(protocol_, lo.state, lo.record, hi.state, hi.record);
+            c.stepIndex = static_cast<int>(result_.records.size());
+            result_.events.push_back(c);
+            if (cb_.onEvent)
+                cb_.onEvent(c);
+            a = std::move(hi);
+            if (std::abs(end - a.record.strain) <= width) {
+                b = a;
+                return true;
+            }
+            if (!minimized(a, end - a.record.strain, b))
+                return false;
+        }
+        return true;
+    }
+
+    QuasistaticProtocol<Real>& protocol_;
+    const RunSettings& s_;
+    const RunCallbacks<Real>& cb_;
+    RunResult<Real> result_;
+    MinimizationReport report_;
+};
+
+} // namespace
+
+template <class Real>
+RunResult<Real> runStrain(QuasistaticProtocol<Real>& protocol, const RunSettings& settings,
+                          const RunCallbacks<Real>& callbacks) {
+    settings.validate();
+    return Runner<Real>(protocol, settings, callbacks).run();
+}
+
+template RunResult<double> runStrain(QuasistaticProtocol<double>&, const RunSettings&,
+                                     const RunCallbacks<double>&);
+template RunResult<long double> runStrain(QuasistaticProtocol<long double>&, const RunSettings&,
+                                          const RunCallbacks<long double>&);
+
+} // namespace jamscope

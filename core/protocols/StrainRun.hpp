@@ -1,0 +1,58 @@
+#pragma once
+// A run of a quasistatic protocol over a strain range: uniform steps (what the paper did) or
+// adaptive steps, with every contact change located by bisection and classified.
+//
+// Refinement: between two accepted states whose networks differ, bisect in strain, always
+// restarting from the earlier minimized state, until the bracket is narrower than the refinement
+// width (or the floating-point floor). A step may hold several changes; they are found one after
+// the other.
+//
+// Adaptive stepping: a step whose network is unchanged is accepted only if the minimized positions
+// agree with the linear-response prediction r + (dr/dq) dq to within predictionTolerance times the
+// predicted non-affine displacement |dq| max_i |dr_i/dq|. A continuous path deviates by O(dq^2),
+// a relative O(dq); a pair of changes hidden inside one step (a contact added and removed again, a
+// hyperstatic window of width w) bends the path and deviates at first order, by about w |dv|, so
+// windows down to ~predictionTolerance of the step are caught.
+// The step doubles while the deviation stays below a quarter of the tolerance and is halved when it
+// exceeds it; after an event it restarts from the initial step.
+#include "protocols/ContactChange.hpp"
+#include "protocols/QuasistaticProtocol.hpp"
+#include <atomic>
+#include <functional>
+
+namespace jamscope {
+
+struct RunSettings {
+    double target = 0;  ///< final strain (gamma, eta or phi)
+    double step = 1e-4; ///< uniform step, or the initial step when adaptive (magnitude)
+    bool adaptive = false;
+    double refine = 1e-9; ///< bracket width for events (at most classificationWidth)
+    double maxStep = 1e-2;
+    double minStep = 1e-12;
+    double predictionTolerance = 1e-2; ///< adaptive only, relative (see above)
+    long maxSteps = 10000000;
+    const std::atomic<bool>* cancel = nullptr;
+    void validate() const;
+};
+
+template <class Real>
+struct RunResult {
+    std::vector<StateRecord<Real>> records; ///< every accepted state, the initial one first
+    std::vector<Packing<Real>> states;      ///< the packing of each record
+    std::vector<ContactChange> events;
+    long minimizations = 0;
+    bool cancelled = false;
+    std::string stopReason; ///< empty when the target was reached
+};
+
+template <class Real>
+struct RunCallbacks {
+    std::function<void(const StateRecord<Real>&, const Packing<Real>&)> onStep;
+    std::function<void(const ContactChange&)> onEvent;
+};
+
+template <class Real>
+RunResult<Real> runStrain(QuasistaticProtocol<Real>& protocol, const RunSettings& settings,
+                          const RunCallbacks<Real>& callbacks = {});
+
+} // namespace jamscope

@@ -1,0 +1,124 @@
+#include "session/Frame.hpp"
+#include "packing/Interaction.hpp"
+
+namespace jamscope {
+
+namespace {
+
+template <class T>
+std::size_t heapBytes(const std::vector<T>& v) {
+    return v.capacity() * sizeof(T);
+}
+
+std::size_t heapBytes(const std::string& s) {
+    // Short strings live inside the std::string itself; longer ones own capacity + 1 bytes.
+    return s.capacity() > std::string().capacity() ? s.capacity() + 1 : 0;
+}
+
+} // namespace
+
+std::size_t frameBytes(const Frame& f) {
+    // make_shared puts the frame and its control block (a vtable, two counters) in one block.
+    std::size_t bytes = sizeof(Frame) + sizeof(void*) + 2 * sizeof(int);
+    bytes += heapBytes(f.strainName) + heapBytes(f.precision);
+    for (const auto* v :
+         {&f.x, &f.y, &f.diameter, &f.delta, &f.diskPressure, &f.motionX, &f.motionY})
+        bytes += heapBytes(*v);
+    bytes += heapBytes(f.rattler) + heapBytes(f.contactNumber) + heapBytes(f.contacts);
+    bytes += heapBytes(f.events);
+    for (const ContactChange& e : f.events)
+        bytes += heapBytes(e.added) + heapBytes(e.removed);
+    return bytes;
+}
+
+template <class Real>
+Frame makeFrame(const QuasistaticProtocol<Real>& protocol, const Packing<Real>& p,
+                const StateRecord<Real>& r, long index, bool withMotion) {
+    Frame f;
+    f.index = index;
+    f.protocol = protocol.spec().protocol;
+    f.ensemble = protocol.spec().ensemble;
+    f.strainName = strainName(f.protocol);
+    f.strain = r.strain;
+    f.targetPressure = protocol.spec().targetPressure;
+    f.precision = toString(precisionOf<Real>());
+    f.Lx = double(p.box.Lx);
+    f.Ly = double(p.box.Ly);
+    f.gamma = double(p.box.gamma);
+    f.alpha = double(p.alpha);
+    f.eta = double(p.eta);
+    const int n = p.size();
+    f.x.resize(n);
+    f.y.resize(n);
+    f.diameter.resize(n);
+    f.delta.resize(n);
+    f.rattler.assign(r.rattler.begin(), r.rattler.end());
+    f.contactNumber.assign(n, 0);
+    f.diskPressure.assign(n, 0.0);
+    for (int i = 0; i < n; ++i) {
+        f.x[i] = double(p.positions[2 * i]);
+        f.y[i] = double(p.positions[2 * i + 1]);
+        f.diameter[i] = double(p.diameter(i));
+        f.delta[i] = double(p.delta[i]);
+    }
+    const PowerLawRepulsion<Real> v(p.alpha);
+    const std::vector<Contact<Real>> contacts =
+        contactsAmong(p, findPairs(p, Real(0.05) * p.meanDiameter));
+    f.contacts.reserve(contacts.size());
+    const double pi = 3.14159265358979323846;
+    for (const auto& c : contacts) {
+        FrameContact fc;
+        fc.i = c.pair.i;
+        fc.j = c.pair.j;
+        fc.n1 = c.pair.n1;
+        fc.n2 = c.pair.n2;
+        fc.x0 = f.x[c.pair.i];
+        fc.y0 = f.y[c.pair.i];
+        fc.dx = double(c.d.x());
+        fc.dy = double(c.d.y());
+        const Real force = -v.evaluate(c.r, c.sigma).ur;
+        fc.force = double(force);
+        fc.overlap = double(c.overlap());
+        fc.backbone = !r.rattler[c.pair.i] && !r.rattler[c.pair.j];
+        ++f.contactNumber[c.pair.i];
+        ++f.contactNumber[c.pair.j];
+        // Each disk's share of the virial, over its own area.
+        const double w = double(force * c.r) / 2;
+        f.diskPressure[c.pair.i] += w / (2 * pi * f.diameter[c.pair.i] * f.diameter[c.pair.i] / 4);
+        f.diskPressure[c.pair.j] += w / (2 * pi * f.diameter[c.pair.j] * f.diameter[c.pair.j] / 4);
+        f.contacts.push_back(fc);
+    }
+    if (withMotion && r.motion.size() == 2 * n) {
+        f.motionX.resize(n);
+        f.motionY.resize(n);
+        for (int i = 0; i < n; ++i) {
+            f.motionX[i] = double(r.motion[2 * i]);
+            f.motionY[i] = double(r.motion[2 * i + 1]);
+        }
+    }
+    f.energy = double(r.energy);
+    f.potentialEnergy = double(r.potentialEnergy);
+    f.pressure = double(r.pressure);
+    f.phi = double(r.phi);
+    f.stress = double(r.stress);
+    f.modulus = double(r.modulus);
+    f.modulusAffine = double(r.modulusAffine);
+    f.contactCount = r.contacts;
+    f.contactsIso = r.contactsIso;
+    f.rattlers = r.rattlers;
+    f.z = r.z;
+    const int nonRattlers = n - r.rattlers;
+    f.zIso = nonRattlers > 0 ? 2.0 * r.contactsIso / nonRattlers : 0.0;
+    f.jamming = r.jamming;
+    f.stable = r.stable;
+    f.gradient = double(r.gradient);
+    f.status = r.status;
+    return f;
+}
+
+template Frame makeFrame(const QuasistaticProtocol<double>&, const Packing<double>&,
+                         const StateRecord<double>&, long, bool);
+template Frame makeFrame(const QuasistaticProtocol<long double>&, const Packing<long double>&,
+                         const StateRecord<long double>&, long, bool);
+
+} // namespace jamscope

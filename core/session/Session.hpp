@@ -1,0 +1,55 @@
+#pragma once
+// An interactive session on one packing: the state a user steps forward and back through. It owns
+// the quasistatic protocol in the chosen precision, the history of accepted states (bounded), and
+// turns each state into a Frame. No Qt: the app's worker thread drives it, tests call it directly.
+#include "session/Frame.hpp"
+#include "protocols/StrainRun.hpp"
+#include <cstddef>
+#include <functional>
+#include <memory>
+
+namespace jamscope {
+
+struct SessionSettings {
+    ProtocolSpec spec;
+    double step = 1e-4;   ///< magnitude of one step
+    double direction = 1; ///< +1 or -1 (reverse flips it)
+    bool adaptive = false;
+    bool motion = true; ///< compute and copy the motion field into frames
+    double refine = 1e-9;
+    /// Memory for past states (step back); past it the oldest are forgotten.
+    std::size_t historyBytes = std::size_t(256) << 20;
+};
+
+class Session {
+public:
+    /// Minimizes the initial packing in the protocol's ensemble; throws BadInput.
+    static std::unique_ptr<Session> create(Precision precision, const Packing<long double>& initial,
+                                           const SessionSettings& settings);
+    virtual ~Session() = default;
+
+    virtual Precision precision() const = 0;
+    virtual const SessionSettings& settings() const = 0;
+    /// Replaces the protocol settings; a change of protocol, ensemble or target pressure
+    /// re-minimizes the current state in the new ensemble (a new history entry).
+    virtual FramePtr configure(const SessionSettings& settings) = 0;
+    virtual FramePtr current() const = 0;
+    virtual long index() const = 0;
+    virtual double strain() const = 0;
+
+    /// Steps from the current state to `target` (uniform or adaptive steps, events located),
+    /// calling onFrame for every accepted state; stops early when cancel is set. Returns why it
+    /// stopped early ("" when the target was reached).
+    virtual std::string advance(double target, const std::atomic<bool>* cancel,
+                                const std::function<void(FramePtr)>& onFrame) = 0;
+    /// Back to the previous accepted state; false at the start of the history.
+    virtual bool back() = 0;
+    /// Back to the first state.
+    virtual void reset() = 0;
+    /// The current state, in extended precision (for saving, or for a change of precision).
+    virtual Packing<long double> state() const = 0;
+    /// Writes the states in memory (up to the current one) as an H5MD trajectory, atomically.
+    virtual void saveTrajectory(const std::string& path) const = 0;
+};
+
+} // namespace jamscope
