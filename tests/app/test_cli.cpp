@@ -189,6 +189,31 @@ private slots:
         QVERIFY(!QFile::exists(out));
     }
 
+    // --json escapes what JSON cannot hold raw: a file name with a newline, a tab, U+0001,
+    // quotes and a backslash; UTF-8 passes through. Qt's parser must read it back exactly.
+    void jsonEscapesFileNames() {
+        const QString name =
+            QString::fromUtf8("we\"ird\\ na\tme\nwith\x01 \xc3\xa9\xe6\x97\xa5.xyz");
+        const QString out = path(name);
+        const Run g = cli({"generate", "--crystal", "--phi", "0.92", "-o", out, "--json"});
+        QVERIFY2(g.code == 0, qPrintable(g.err));
+        QJsonParseError error{};
+        const QJsonDocument doc = QJsonDocument::fromJson(g.out.toUtf8(), &error);
+        QVERIFY2(error.error == QJsonParseError::NoError, qPrintable(error.errorString()));
+        QCOMPARE(doc.object().value("file").toString(), out);
+        // Qt's parser also takes raw control characters in strings, which JSON forbids: the only
+        // ones in the output are the newlines between the fields of the object.
+        for (const QString& line : g.out.trimmed().split('\n'))
+            QVERIFY2(line == "{" || line == "}" || line.startsWith("  \""), qPrintable(line));
+        QVERIFY(!g.out.contains(QRegularExpression("[\\x00-\\x09\\x0b-\\x1f]")));
+        const QString min = path(name + ".h5");
+        const Run m = cli({"minimize", out, "-o", min, "--json"});
+        QVERIFY2(m.code == 0, qPrintable(m.err));
+        QCOMPARE(QJsonDocument::fromJson(m.out.toUtf8(), &error).object().value("file").toString(),
+                 min);
+        QCOMPARE(error.error, QJsonParseError::NoError);
+    }
+
     void unwritableOutput() {
         const QString out = path("no/such/dir/x.h5");
         const Run r = cli({"generate", "--crystal", "--phi", "0.92", "-o", out});
