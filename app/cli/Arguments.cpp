@@ -4,9 +4,21 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <sstream>
 
 namespace jamscope::cli {
+
+bool Range::contains(double v) const {
+    return std::isfinite(v) && (loOpen ? v > lo : v >= lo) && (hiOpen ? v < hi : v <= hi);
+}
+
+std::string Range::str() const {
+    return (loOpen ? "(" : "[") + numberText(lo) + ", " + numberText(hi) + (hiOpen ? ")" : "]");
+}
+
+std::string rangeMessage(const std::string& command, const std::string& name, const Range& range,
+                         const std::string& text) {
+    return command + ": --" + name + " must be a number in " + range.str() + ", got '" + text + "'";
+}
 
 Arguments::Arguments(std::string command, const std::vector<std::string>& args,
                      const std::vector<std::string>& flagNames)
@@ -53,19 +65,15 @@ std::optional<std::string> Arguments::text(const std::string& name) {
     return it->second;
 }
 
-std::optional<double> Arguments::real(const std::string& name, double lo, double hi) {
+std::optional<double> Arguments::real(const std::string& name, const Range& range) {
     const auto t = text(name);
     if (!t)
         return std::nullopt;
     errno = 0;
     char* end = nullptr;
     const double v = std::strtod(t->c_str(), &end);
-    if (t->empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v) || v < lo || v > hi) {
-        std::ostringstream m;
-        m << command_ << ": --" << name << " must be a number in [" << lo << ", " << hi
-          << "], got '" << *t << "'";
-        throw UsageError(m.str());
-    }
+    if (t->empty() || *end != '\0' || errno == ERANGE || !range.contains(v))
+        throw UsageError(rangeMessage(command_, name, range, *t));
     return v;
 }
 

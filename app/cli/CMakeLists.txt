@@ -5,6 +5,7 @@ add_executable(jamscope-cli
   GenerateCommand.cpp
   MeasureCommand.cpp
   MinimizeCommand.cpp
+  Progress.cpp
   StrainCommand.cpp
 )
-target_link_libraries(jamscope-cli PRIVATE jamscope_core)
+target_link_libraries(jamscope-cli PRIVATE jamscope_core jamscope_exit_codes)

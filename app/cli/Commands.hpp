@@ -1,15 +1,12 @@
 #pragma once
-// The subcommands of jamscope-cli. Each returns the process exit code:
-//   0 success; 1 a system failure (unwritable file, full disk); 2 bad usage or bad input;
-//   3 finished but the minimization did not reach the tolerance (the output is written, and the
-//   status says why); 130 interrupted (no output written).
+// The subcommands of jamscope-cli. Each returns the process exit code (ExitCodes.hpp, shared with
+// the app).
+#include "ExitCodes.hpp"
 #include <atomic>
 #include <string>
 #include <vector>
 
 namespace jamscope::cli {
-
-enum ExitCode { Ok = 0, Failure = 1, BadUsage = 2, NotConverged = 3, Interrupted = 130 };
 
 int generateCommand(const std::vector<std::string>& args);
 int measureCommand(const std::vector<std::string>& args);

@@ -1,11 +1,12 @@
 #include "Arguments.hpp"
 #include "Commands.hpp"
 #include "Error.hpp"
+#include "Progress.hpp"
 #include "generation/HexagonalCrystal.hpp"
-#include "packing/Interaction.hpp"
 #include "generation/JammingGenerator.hpp"
 #include "io/Json.hpp"
 #include "io/PackingFile.hpp"
+#include "packing/Interaction.hpp"
 #include <iostream>
 
 namespace jamscope::cli {
@@ -35,13 +36,13 @@ int generate(Arguments& a, const std::string& out, bool json) {
     MinimizationReport report;
     double pressure = 0;
     int compressionSteps = 0;
-    const double alpha = a.real("alpha", 1.0 + 1e-9, 100).value_or(2.0);
+    const double alpha = a.real("alpha", Range::openBelow(1, 100)).value_or(2.0);
     const auto seed = static_cast<std::uint64_t>(a.integer("seed", 0, 1L << 62).value_or(1));
     if (a.flag("crystal")) {
         CrystalSpec c;
         c.nx = static_cast<int>(a.integer("nx", 1, 10000).value_or(4));
         c.ny = static_cast<int>(a.integer("ny", 2, 10000).value_or(4));
-        const auto phi = a.real("phi", 0, 2.5);
+        const auto phi = a.real("phi", Range::open(0, 2.5));
         if (!phi)
             throw UsageError("generate: --crystal needs --phi");
         c.phi = *phi;
@@ -57,24 +58,25 @@ int generate(Arguments& a, const std::string& out, bool json) {
     } else {
         JammingSpec s;
         s.n = static_cast<int>(a.integer("n", 1, 10000000).value_or(64));
-        s.eta = a.real("eta", 0, 2).value_or(0.2);
+        s.eta = a.real("eta", Range::openAbove(0, 2)).value_or(0.2);
         s.alpha = alpha;
         s.seed = seed;
-        if (const auto phi = a.real("phi", 0, 1.5))
+        if (const auto phi = a.real("phi", Range::open(s.phi0, 1.5)))
             s.phi = *phi;
-        if (const auto pr = a.real("pressure", 0, 1))
+        if (const auto pr = a.real("pressure", Range::open(0, 1)))
             s.pressure = *pr;
         if (!s.phi && !s.pressure)
             s.pressure = 1e-4; // the built-in default: just above jamming, as in the paper
-        s.minimizer.tolerance = a.real("tol", 0, 1).value_or(1e-14);
+        s.minimizer.tolerance = a.real("tol", Range::openBelow(0, 1)).value_or(1e-14);
         s.minimizer.cancel = Interrupt::flag();
         a.finish();
-        JammingResult<Real> r = generateJammed<Real>(s, [](const JammingProgress& g) {
-            if (g.step % 50 == 0)
-                std::cerr << "\rgenerate: phi = " << g.phi << ", p = " << g.pressure << "   "
-                          << std::flush;
+        Progress progress;
+        JammingResult<Real> r = generateJammed<Real>(s, [&](const JammingProgress& g) {
+            progress.status("generate: phi = " + numberText(g.phi) +
+                                ", p = " + numberText(g.pressure),
+                            g.step % 100 == 0);
         });
-        std::cerr << "\r" << std::string(60, ' ') << "\r";
+        progress.finish();
         p = std::move(r.packing);
         report = r.report;
         pressure = r.pressure;

@@ -1,9 +1,9 @@
 #include "Arguments.hpp"
 #include "Commands.hpp"
 #include "Error.hpp"
-#include "minimization/Minimizer.hpp"
 #include "io/Json.hpp"
 #include "io/PackingFile.hpp"
+#include "minimization/Minimizer.hpp"
 #include <iostream>
 
 namespace jamscope::cli {
@@ -21,13 +21,13 @@ is still written, with the best state; the status says why).
 
 template <class Real>
 int minimizeFile(Arguments& a, const std::string& in, const std::string& out, bool json) {
-    Packing<Real> p = readPacking<Real>(in);
     MinimizerSettings s;
-    s.tolerance = a.real("tol", 0, 1).value_or(1e-14);
+    s.tolerance = a.real("tol", Range::openBelow(0, 1)).value_or(1e-14);
     s.maxFireSteps = a.integer("max-steps", 1, 1L << 40).value_or(s.maxFireSteps);
     s.useNewton = !a.flag("no-newton");
     s.cancel = Interrupt::flag();
     a.finish();
+    Packing<Real> p = readPacking<Real>(in);
     const MinimizationReport r = minimize(p, s);
     if (r.status == MinimizationStatus::Cancelled)
         throw jamscope::Cancelled("minimize: interrupted");

@@ -1,25 +1,27 @@
 #include "Arguments.hpp"
 #include "Commands.hpp"
 #include "Error.hpp"
-#include "protocols/Preset.hpp"
-#include "protocols/StrainRun.hpp"
+#include "Progress.hpp"
 #include "io/EventsFile.hpp"
 #include "io/PackingFile.hpp"
 #include "io/TrajectoryFile.hpp"
-#include <chrono>
+#include "protocols/Preset.hpp"
+#include "protocols/StrainRun.hpp"
 #include <cmath>
 #include <iostream>
 #include <optional>
-#include <unistd.h>
 
 namespace jamscope::cli {
 
 namespace {
 
 const char* help =
-    R"(Usage: jamscope-cli strain IN --protocol shear|poly|compress --ensemble phi|pressure
-                           [--pressure P] --to Q [--step D | --adaptive] [--refine TOL]
-                           -o TRAJ.h5 [--events EVENTS.json] [--tol T] [--precision double|long]
+    R"(Usage: jamscope-cli strain (IN | --preset NAME) [--protocol shear|poly|compress]
+                           [--ensemble phi|pressure] [--pressure P] [--to Q]
+                           [--step D | --adaptive] [--refine TOL] [--tol T]
+                           [--precision double|long] -o TRAJ.h5 [--events EVENTS.json]
+                           [--final FILE]
+       jamscope-cli strain --list-presets
 
 Applies a quasistatic deformation to the packing in IN (the paper's Sec. II): each step is the
 affine map followed by minimization of U (fixed phi) or H = U + p_t A (fixed pressure, p_t from
@@ -30,107 +32,137 @@ the step while the contact network is unchanged and the linear-response predicti
 it at events. Every contact change is located by bisection to a bracket of TOL (default 1e-9, at
 most 1e-7; down to 1e-12 or the precision floor) and classified as a point or jump change (see
 docs/events.md). Writes the trajectory (H5MD: positions and observables per step) and the events
-(JSON list); --final also writes the last state as a packing. Ctrl-C stops the run and writes
-everything computed so far. Presets are the paper's example systems (resources/presets).
+(JSON list); --final also writes the last state as a packing.
+Ctrl-C stops the run and writes everything computed so far.
+
+Defaults: --protocol shear, --ensemble phi (a preset brings its own protocol, ensemble, pressure,
+--to and --step; options given override them). --to is required without a preset.
 Default tolerance: 1e-14 at fixed phi, 1e-13 at fixed pressure (the paper's).
+
+Presets are the paper's example systems (resources/presets).
 )";
 
-template <class Real>
-int strain(Arguments& a, const std::string& in, const std::string& out,
-           const std::optional<Preset>& preset) {
+const Range pressureRange = Range::open(0, 1);
+const Range targetRange = Range::closed(-1e6, 1e6);
+const Range stepRange = Range::closed(1e-15, 1);
+
+/// What the options (and the preset) ask for, checked before any file is read.
+struct StrainOptions {
     ProtocolSpec spec;
+    RunSettings run;
+    std::optional<double> pressure; ///< else the packing's own
+    std::optional<std::string> events, final;
+};
+
+StrainOptions parseOptions(Arguments& a, const std::optional<Preset>& preset) {
+    StrainOptions o;
+    ProtocolSpec& spec = o.spec;
     spec.protocol = preset ? preset->protocol : Protocol::Shear;
     spec.ensemble = preset ? preset->ensemble : Ensemble::FixedPhi;
     if (const auto name = a.text("protocol"))
         spec.protocol = parseProtocol(*name);
     if (const auto name = a.text("ensemble"))
         spec.ensemble = parseEnsemble(*name);
-    std::optional<double> pressure = a.real("pressure", 0, 1);
-    if (!pressure && preset && preset->ensemble == Ensemble::FixedPressure &&
+    o.pressure = a.real("pressure", pressureRange);
+    if (!o.pressure && preset && preset->ensemble == Ensemble::FixedPressure &&
         spec.ensemble == Ensemble::FixedPressure)
-        pressure = preset->pressure;
-    RunSettings run;
-    std::optional<double> to = a.real("to", -1e6, 1e6);
+        o.pressure = preset->pressure;
+    if (o.pressure && spec.ensemble != Ensemble::FixedPressure)
+        throw UsageError("strain: --pressure needs --ensemble pressure");
+    std::optional<double> to = a.real("to", targetRange);
     if (!to && preset)
         to = preset->to;
     if (!to)
         throw UsageError("strain: --to Q (the final strain) is required");
-    run.target = *to;
-    run.adaptive = a.flag("adaptive");
-    const auto step = a.real("step", 1e-15, 1);
-    if (step && run.adaptive)
+    o.run.target = *to;
+    o.run.adaptive = a.flag("adaptive");
+    const auto step = a.real("step", stepRange);
+    if (step && o.run.adaptive)
         throw UsageError("strain: give --step or --adaptive, not both");
-    run.step = step.value_or(preset ? preset->step : 1e-4);
-    run.refine = a.real("refine", 1e-15, 1e-7).value_or(1e-9);
+    o.run.step = step ? *step : preset ? preset->step : 1e-4;
+    o.run.refine = a.real("refine", Range::closed(1e-15, 1e-7)).value_or(1e-9);
     const double defaultTol = spec.ensemble == Ensemble::FixedPressure ? 1e-13 : 1e-14;
-    spec.minimizer.tolerance = a.real("tol", 0, 1).value_or(defaultTol);
-    const auto eventsPath = a.text("events");
-    const auto finalPath = a.text("final");
+    spec.minimizer.tolerance = a.real("tol", Range::openBelow(0, 1)).value_or(defaultTol);
+    o.events = a.text("events");
+    o.final = a.text("final");
     a.finish();
-    if (finalPath)
-        packingFormatOf(*finalPath);
     spec.minimizer.cancel = Interrupt::flag();
-    run.cancel = Interrupt::flag();
+    o.run.cancel = Interrupt::flag();
+    return o;
+}
 
-    Packing<Real> initial = readPacking<Real>(in);
-    if (spec.ensemble == Ensemble::FixedPressure) {
-        if (pressure) {
-            spec.targetPressure = *pressure;
-        } else {
-            Interaction<Real> interaction;
-            spec.targetPressure = static_cast<double>(
-                virialPressure(interaction.contacts(initial), initial.alpha, initial.box.area()));
-            if (!(spec.targetPressure > 0))
-                throw BadInput("strain: the packing has no pressure; give --pressure P");
-        }
-    } else if (pressure) {
-        throw UsageError("strain: --pressure needs --ensemble pressure");
-    }
+template <class Real>
+double initialPressure(const Packing<Real>& p) {
+    Interaction<Real> interaction;
+    return static_cast<double>(virialPressure(interaction.contacts(p), p.alpha, p.box.area()));
+}
 
-    QuasistaticProtocol<Real> protocol(initial, spec);
-    const double start = protocol.strain();
-    const std::string name = strainName(spec.protocol);
+/// Reports the run on stderr: a status line per step (a milestone at the first step and at each
+/// tenth of the way) and a line per contact change.
+template <class Real>
+RunCallbacks<Real> reportTo(Progress& progress, const std::string& name, double start,
+                            double target) {
     RunCallbacks<Real> callbacks;
-    // On a terminal one line rewritten at most ten times a second; in a log one line per 10%.
-    const bool terminal = isatty(STDERR_FILENO);
-    auto last = std::chrono::steady_clock::now();
-    int lastDecile = 0;
-    callbacks.onStep = [&](const StateRecord<Real>& r, const Packing<Real>&) {
-        const double done = run.target == start ? 1 : (r.strain - start) / (run.target - start);
-        const auto now = std::chrono::steady_clock::now();
-        const int decile = static_cast<int>(10 * done);
-        if (terminal ? now - last < std::chrono::milliseconds(100) : decile == lastDecile)
-            return;
-        last = now;
-        lastDecile = decile;
-        std::cerr << (terminal ? "\r" : "") << "strain: " << name << " = " << r.strain << " ("
-                  << int(100 * done) << "%), contacts " << r.contacts << "/" << r.contactsIso
-                  << (terminal ? "   " : "\n") << std::flush;
+    callbacks.onStep = [&progress, name, start, target, steps = 0L, tenth = 0, previous = start](
+                           const StateRecord<Real>& r, const Packing<Real>&) mutable {
+        ++steps;
+        const double done = target == start ? 1 : (r.strain - start) / (target - start);
+        const int nowTenth = static_cast<int>(std::floor(10 * done + 1e-6));
+        progress.status("strain: " + name + " = " + numberText(r.strain) + " (" +
+                            std::to_string(static_cast<int>(std::floor(100 * done + 1e-6))) +
+                            "%), step " + std::to_string(steps) + " of " +
+                            numberText(r.strain - previous) + ", contacts " +
+                            std::to_string(r.contacts) + "/" + std::to_string(r.contactsIso),
+                        steps == 1 || nowTenth != tenth);
+        tenth = nowTenth;
+        previous = r.strain;
     };
-    callbacks.onEvent = [&](const ContactChange& e) {
-        std::cerr << (terminal ? "\r" : "") << "strain: " << toString(e.type) << " change at "
-                  << name << " = " << e.strain << " (+" << e.added.size() << " -"
-                  << e.removed.size() << " contacts)" << std::string(terminal ? 20 : 0, ' ')
-                  << '\n';
+    callbacks.onEvent = [&progress, name](const ContactChange& e) {
+        progress.note("strain: " + toString(e.type) + " change at " + name + " = " +
+                      numberText(e.strain) + " (+" + std::to_string(e.added.size()) + " -" +
+                      std::to_string(e.removed.size()) + " contacts)");
     };
-    const RunResult<Real> result = runStrain(protocol, run, callbacks);
-    if (terminal)
-        std::cerr << '\n';
-    writeTrajectory(out, spec, result);
-    if (eventsPath)
-        writeEvents(*eventsPath, result.events);
-    if (finalPath)
-        writePacking(*finalPath, protocol.state());
+    return callbacks;
+}
+
+template <class Real>
+int strain(Arguments& a, const std::string& in, const std::string& out,
+           const std::optional<Preset>& preset) {
+    StrainOptions o = parseOptions(a, preset);
+    if (o.final)
+        packingFormatOf(*o.final);
+
+    const Packing<Real> initial = readPacking<Real>(in);
+    if (o.spec.ensemble == Ensemble::FixedPressure) {
+        o.spec.targetPressure = o.pressure ? *o.pressure : initialPressure(initial);
+        if (!(o.spec.targetPressure > 0))
+            throw BadInput("strain: the packing has no pressure; give --pressure P");
+    }
+    QuasistaticProtocol<Real> protocol(initial, o.spec);
+    const double start = protocol.strain();
+    const std::string name = strainName(o.spec.protocol);
+    Progress progress;
+    const RunResult<Real> result =
+        runStrain(protocol, o.run, reportTo<Real>(progress, name, start, o.run.target));
+    progress.finish();
+
+    writeTrajectory(out, o.spec, result);
+    if (o.events)
+        writeEvents(*o.events, result.events);
+    if (o.final)
+        writePacking(*o.final, protocol.state());
     int points = 0, jumps = 0;
     for (const auto& e : result.events)
         (e.type == ChangeType::Point ? points : jumps)++;
-    std::cout << "strain: " << toString(spec.protocol) << " at fixed " << toString(spec.ensemble)
-              << ", " << name << " " << start << " -> " << protocol.strain() << ", "
-              << result.records.size() - 1 << " steps, " << result.minimizations
-              << " minimizations, " << points << " point and " << jumps << " jump changes; wrote "
-              << out << (eventsPath ? " and " + *eventsPath : "") << '\n';
+    std::cout << "strain: " << toString(o.spec.protocol) << " at fixed "
+              << toString(o.spec.ensemble) << ", " << name << " " << numberText(start) << " -> "
+              << numberText(protocol.strain()) << ", " << result.records.size() - 1 << " steps, "
+              << result.minimizations << " minimizations, " << points << " point and " << jumps
+              << " jump changes; wrote " << out << (o.events ? " and " + *o.events : "")
+              << (o.final ? " and " + *o.final : "") << '\n';
     if (result.cancelled) {
-        std::cerr << "strain: interrupted; the steps computed so far are written\n";
+        std::cerr << "strain: interrupted; the " << result.records.size() - 1
+                  << " steps computed so far are written\n";
         return Interrupted;
     }
     if (!result.stopReason.empty()) {

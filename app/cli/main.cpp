@@ -30,6 +30,12 @@ extern "C" void onInterrupt(int) {
     interrupted.store(true);
 }
 
+/// The message without a leading "COMMAND: " that the caller's prefix already gives.
+std::string withoutPrefix(const std::string& command, const std::string& message) {
+    const std::string prefix = command + ": ";
+    return message.compare(0, prefix.size(), prefix) == 0 ? message.substr(prefix.size()) : message;
+}
+
 } // namespace
 
 namespace jamscope::cli {
@@ -73,16 +79,17 @@ int main(int argc, char** argv) {
         std::cerr << "jamscope-cli " << e.what() << '\n';
         return BadUsage;
     } catch (const BadInput& e) {
-        std::cerr << "jamscope-cli " << command << ": " << e.what() << '\n';
+        std::cerr << "jamscope-cli " << command << ": " << withoutPrefix(command, e.what()) << '\n';
         return BadUsage;
-    } catch (const Cancelled& e) {
+    } catch (const Cancelled&) {
         std::cerr << "jamscope-cli " << command << ": interrupted, nothing written\n";
         return Interrupted;
     } catch (const IoError& e) {
-        std::cerr << "jamscope-cli " << command << ": " << e.what() << '\n';
+        std::cerr << "jamscope-cli " << command << ": " << withoutPrefix(command, e.what()) << '\n';
         return Failure;
     } catch (const std::exception& e) {
-        std::cerr << "jamscope-cli " << command << ": error: " << e.what() << '\n';
+        std::cerr << "jamscope-cli " << command << ": error: " << withoutPrefix(command, e.what())
+                  << '\n';
         return Failure;
     }
 }

@@ -1,8 +1,9 @@
 #include "generation/JammingGenerator.hpp"
 #include "Error.hpp"
+#include "NumberText.hpp"
 #include "generation/HexagonalCrystal.hpp"
-#include "packing/Interaction.hpp"
 #include "minimization/Minimizer.hpp"
+#include "packing/Interaction.hpp"
 #include <cmath>
 #include <random>
 
@@ -19,7 +20,7 @@ void JammingSpec::validate() const {
     if (phi.has_value() == pressure.has_value())
         bad("give exactly one of --phi and --pressure");
     if (phi && !(*phi > phi0 && *phi < 1.5))
-        bad("--phi must be in (" + std::to_string(phi0) + ", 1.5)");
+        bad("--phi must be in (" + numberText(phi0) + ", 1.5)");
     if (pressure && !(*pressure > 0 && *pressure < 1))
         bad("--pressure must be in (0, 1)");
     if (!(dphi > 0 && dphi < 0.1) || !(phi0 > 0 && phi0 < 0.8) || !(aspect > 0))
@@ -151,8 +152,8 @@ JammingResult<Real> generateJammed(const JammingSpec& spec,
             report(phi, pt);
         }
         if (std::abs(pBest - target) > spec.pressureTolerance * target)
-            throw BadInput("generate: could not reach pressure " + std::to_string(target) +
-                           " within the relative tolerance (closest " + std::to_string(pBest) +
+            throw BadInput("generate: could not reach pressure " + numberText(target) +
+                           " within the relative tolerance (closest " + numberText(pBest) +
                            "); try another seed");
         p = best;
     }

@@ -1,5 +1,6 @@
 // jamscope-cli end to end: the interface other tools rely on (DESIGN.md section 4). Each bad input
 // gives a clear message on stderr, a non-zero exit code and no output file.
+#include "ExitCodes.hpp"
 #include "ProcessRun.hpp"
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -186,6 +187,51 @@ private slots:
         const QString out = path("never.h5");
         r = cli({"minimize", cut, "-o", out});
         QCOMPARE(r.code, 2);
+        QVERIFY(!QFile::exists(out));
+    }
+
+    // ---- messages (item 14) -------------------------------------------------------------------
+
+    // The real range, its ends open or closed as the validators have them, numbers with their
+    // significant digits, and one prefix.
+    void messagesStateTheRange_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("alpha 1") << QStringList{"--alpha", "1"}
+                                 << "--alpha must be a number in (1, 100], got '1'";
+        QTest::newRow("pressure 0")
+            << QStringList{"--pressure", "0"} << "--pressure must be a number in (0, 1), got '0'";
+        QTest::newRow("pressure 1")
+            << QStringList{"--pressure", "1"} << "--pressure must be a number in (0, 1), got '1'";
+        QTest::newRow("eta 2") << QStringList{"--eta", "2"}
+                               << "--eta must be a number in [0, 2), got '2'";
+        QTest::newRow("eta 2.5") << QStringList{"--eta", "2.5"}
+                                 << "--eta must be a number in [0, 2), got '2.5'";
+        QTest::newRow("phi 0.05") << QStringList{"--phi", "0.05"}
+                                  << "--phi must be a number in (0.1, 1.5), got '0.05'";
+        QTest::newRow("crystal phi 0") << QStringList{"--crystal", "--phi", "0"}
+                                       << "--phi must be a number in (0, 2.5), got '0'";
+        QTest::newRow("tol 0") << QStringList{"--tol", "0"}
+                               << "--tol must be a number in (0, 1], got '0'";
+        QTest::newRow("one prefix")
+            << QStringList{"--phi", "0.9", "--pressure", "1e-4"}
+            << "jamscope-cli generate: give exactly one of --phi and --pressure";
+        // A pressure that seed 4 misses at N = 8 in double: target and closest value with their
+        // digits (std::to_string printed both as 0.000000).
+        QTest::newRow("closest") << QStringList{"--n",        "8",    "--seed",      "4",
+                                                "--pressure", "1e-7", "--precision", "double"}
+                                 << "jamscope-cli generate: could not reach pressure 1e-07 within "
+                                    "the relative tolerance "
+                                    "(closest 9.84873e-08)";
+    }
+    void messagesStateTheRange() {
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        const QString out = path("message.h5");
+        const Run r = cli(QStringList{"generate"} + args + QStringList{"-o", out});
+        QCOMPARE(r.code, int(jamscope::BadUsage));
+        QVERIFY2(r.err.contains(message), qPrintable(r.err));
+        QVERIFY2(!r.err.contains("generate: generate:"), qPrintable(r.err));
         QVERIFY(!QFile::exists(out));
     }
 

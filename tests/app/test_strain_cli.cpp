@@ -1,5 +1,7 @@
-// jamscope-cli strain end to end: presets, the events JSON other tools read, bad input, and
-// Ctrl-C keeping everything computed so far in a valid trajectory.
+// jamscope-cli strain end to end: presets, the events JSON other tools read, bad input, progress,
+// and Ctrl-C keeping everything computed so far in a valid trajectory.
+#include "CliFaults.hpp"
+#include "ExitCodes.hpp"
 #include "ProcessRun.hpp"
 #include "io/TrajectoryFile.hpp"
 #include <QElapsedTimer>
@@ -7,6 +9,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <csignal>
@@ -34,6 +37,13 @@ class TestStrainCli : public QObject {
     QString path(const QString& name) const { return dir.filePath(name); }
 
 private slots:
+    void initTestCase() {
+        QVERIFY(dir.isValid());
+        const Run g = cli({"generate", "--n", "16", "--seed", "3", "-o", path("g.h5")});
+        QVERIFY2(g.code == 0, qPrintable(g.err));
+        QCOMPARE(cli({"convert", path("g.h5"), path("g.xyz")}).code, 0);
+    }
+
     // Each preset shows the phenomenon it is named after (resources/presets/*.preset).
     void presetsShowTheirEvents_data() {
         QTest::addColumn<QString>("preset");
@@ -116,6 +126,9 @@ private slots:
             << QStringList{"--to", "0.1", "--step", "1e-3", "--adaptive"} << "--adaptive";
         QTest::newRow("eta makes a diameter negative")
             << QStringList{"--protocol", "poly", "--to", "3", "--step", "0.5"} << "diameter";
+        QTest::newRow("pressure 0")
+            << QStringList{"--ensemble", "pressure", "--pressure", "0", "--to", "0.01"}
+            << "--pressure must be a number in (0, 1), got '0'";
     }
     void badInput() {
         QFETCH(QStringList, args);
@@ -123,7 +136,7 @@ private slots:
         const QString in = path("g.h5");
         if (!QFile::exists(in))
             QCOMPARE(cli({"generate", "--n", "16", "--seed", "3", "-o", in}).code, 0);
-        const QString out = path("bad.h5");
+        const QString out = path("bad-" + QString::fromLatin1(QTest::currentDataTag()) + ".h5");
         const Run r = cli(QStringList{"strain", in, "-o", out} + args);
         QVERIFY(r.code == 2 || r.code == 3);
         QVERIFY2(r.err.contains(message), qPrintable(r.err));
@@ -132,6 +145,44 @@ private slots:
         const Run u = cli({"strain", "--preset", "nonexistent", "-o", out});
         QCOMPARE(u.code, 2);
         QVERIFY(u.err.contains("available"));
+    }
+
+    // ---- usage and messages (item 14) ---------------------------------------------------------
+
+    // --protocol and --ensemble are optional, with the defaults the help states.
+    void ensembleIsOptional() {
+        const Run h = cli({"strain", "--help"});
+        QCOMPARE(h.code, 0);
+        QVERIFY2(h.out.contains("[--protocol shear|poly|compress]") &&
+                     h.out.contains("[--ensemble phi|pressure]") &&
+                     h.out.contains("Defaults: --protocol shear, --ensemble phi"),
+                 qPrintable(h.out));
+        const QString out = path("defaults.h5");
+        const Run r = cli({"strain", path("g.h5"), "--to", "2e-4", "-o", out});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(r.out.contains("shear at fixed phi"));
+        const auto t = jamscope::readTrajectory<long double>(out.toStdString());
+        QVERIFY(t.protocol == jamscope::Protocol::Shear);
+        QVERIFY(t.ensemble == jamscope::Ensemble::FixedPhi);
+    }
+
+    // An adaptive run shows its progress, on a terminal and in a log, up to its last state (on a
+    // terminal the old line was throttled to 10 per second and a short run showed none).
+    void adaptiveRunsShowProgress() {
+        const QStringList args{"strain", path("g.h5"),       "--to", "0.01", "--adaptive",
+                               "-o",     path("adaptive.h5")};
+        const faults::TerminalRun t = faults::runOnTerminal(QStringLiteral(JAMSCOPE_CLI), args);
+        QCOMPARE(t.code, 0);
+        const QString screen = QString::fromUtf8(t.output);
+        QVERIFY2(
+            screen.contains(QRegularExpression("strain: gamma = 0\\.01 \\(100%\\), step \\d+")),
+            qPrintable(screen));
+        const Run log = cli(args);
+        QCOMPARE(log.code, 0);
+        QVERIFY2(log.err.contains(QRegularExpression("^strain: gamma = \\S+ \\(\\d+%\\), step 1 ",
+                                                     QRegularExpression::MultilineOption)) &&
+                     log.err.contains("strain: gamma = 0.01 (100%)"),
+                 qPrintable(log.err));
     }
 
     // Ctrl-C: the run stops, and the trajectory so far is written and readable.

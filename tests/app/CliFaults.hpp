@@ -1,0 +1,57 @@
+#pragma once
+// Conditions for the end-to-end tests of jamscope-cli: a terminal for stderr.
+#include <QByteArray>
+#include <QProcess>
+#include <QString>
+#include <QStringList>
+#include <cerrno>
+#include <functional>
+#include <pty.h>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+namespace faults {
+
+struct TerminalRun {
+    int code = -1;
+    QByteArray output; ///< stdout and stderr, both on the terminal
+};
+
+/// Runs program with a pseudo-terminal as its stdout and stderr, as a user at a terminal would.
+inline TerminalRun runOnTerminal(const QString& program, const QStringList& args) {
+    std::vector<std::string> words{program.toStdString()};
+    for (const QString& a : args)
+        words.push_back(a.toStdString());
+    std::vector<char*> argv;
+    for (std::string& w : words)
+        argv.push_back(w.data());
+    argv.push_back(nullptr);
+    int terminal = -1;
+    const pid_t pid = ::forkpty(&terminal, nullptr, nullptr, nullptr);
+    if (pid == 0) {
+        ::execv(argv[0], argv.data());
+        ::_exit(127);
+    }
+    TerminalRun run;
+    if (pid < 0)
+        return run;
+    char buffer[4096];
+    for (;;) {
+        const ssize_t n = ::read(terminal, buffer, sizeof buffer);
+        if (n > 0)
+            run.output.append(buffer, static_cast<int>(n));
+        else if (n < 0 && errno == EINTR)
+            continue;
+        else
+            break; // EIO once the child has closed the terminal
+    }
+    ::close(terminal);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return run;
+}
+
+} // namespace faults
