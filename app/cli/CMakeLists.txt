@@ -5,6 +5,7 @@ add_executable(jamscope-cli
   GenerateCommand.cpp
   MeasureCommand.cpp
   MinimizeCommand.cpp
+  OutputFiles.cpp
   Progress.cpp
   StrainCommand.cpp
 )

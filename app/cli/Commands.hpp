@@ -14,7 +14,7 @@ int minimizeCommand(const std::vector<std::string>& args);
 int convertCommand(const std::vector<std::string>& args);
 int strainCommand(const std::vector<std::string>& args);
 
-/// Set by SIGINT; long computations poll it and stop cleanly.
+/// Set by SIGINT and SIGTERM; long computations poll it and stop cleanly.
 struct Interrupt {
     static void install();
     static const std::atomic<bool>* flag();

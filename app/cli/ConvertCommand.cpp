@@ -1,5 +1,6 @@
 #include "Arguments.hpp"
 #include "Commands.hpp"
+#include "OutputFiles.hpp"
 #include "io/PackingFile.hpp"
 #include <iostream>
 
@@ -19,13 +20,16 @@ int convertCommand(const std::vector<std::string>& args) {
     if (a.positional().size() != 2)
         throw UsageError("convert: give IN and OUT (see --help)");
     const std::string in = a.positional()[0], out = a.positional()[1];
-    packingFormatOf(out);
+    OutputFiles outputs("convert");
+    outputs.add("OUT", out, OutputFiles::Kind::Packing);
     const Precision precision =
         precisionName ? parsePrecision(*precisionName) : packingFilePrecision(in);
     withPrecision(precision, [&](auto zero) {
-        writePacking(out, readPacking<decltype(zero)>(in));
+        const auto p = readPacking<decltype(zero)>(in);
+        outputs.write(out, [&](const std::string& file) { writePacking(file, p); });
         return 0;
     });
+    outputs.commit();
     return Ok;
 }
 

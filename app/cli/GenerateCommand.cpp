@@ -1,6 +1,7 @@
 #include "Arguments.hpp"
 #include "Commands.hpp"
 #include "Error.hpp"
+#include "OutputFiles.hpp"
 #include "Progress.hpp"
 #include "generation/HexagonalCrystal.hpp"
 #include "generation/JammingGenerator.hpp"
@@ -32,6 +33,7 @@ FILE: .h5 (H5MD) or .xyz (extended XYZ).
 
 template <class Real>
 int generate(Arguments& a, const std::string& out, bool json) {
+    OutputFiles outputs("generate");
     Packing<Real> p;
     MinimizationReport report;
     double pressure = 0;
@@ -49,6 +51,7 @@ int generate(Arguments& a, const std::string& out, bool json) {
         c.alpha = alpha;
         c.seed = seed;
         a.finish();
+        outputs.add("-o", out, OutputFiles::Kind::Packing);
         p = hexagonalCrystal<Real>(c);
         Vector<Real> f;
         Interaction<Real> interaction;
@@ -70,6 +73,8 @@ int generate(Arguments& a, const std::string& out, bool json) {
         s.minimizer.tolerance = a.real("tol", Range::openBelow(0, 1)).value_or(1e-14);
         s.minimizer.cancel = Interrupt::flag();
         a.finish();
+        s.validate();
+        outputs.add("-o", out, OutputFiles::Kind::Packing);
         Progress progress;
         JammingResult<Real> r = generateJammed<Real>(s, [&](const JammingProgress& g) {
             progress.status("generate: phi = " + numberText(g.phi) +
@@ -84,7 +89,8 @@ int generate(Arguments& a, const std::string& out, bool json) {
         if (report.status == MinimizationStatus::Cancelled)
             throw jamscope::Cancelled("generate: interrupted");
     }
-    writePacking(out, p);
+    outputs.write(out, [&](const std::string& file) { writePacking(file, p); });
+    outputs.commit();
     JsonObject o;
     o.text("file", out)
         .number("N", p.size())
@@ -125,7 +131,6 @@ int generateCommand(const std::vector<std::string>& args) {
     const auto out = a.text("o");
     if (!out)
         throw UsageError("generate: -o FILE is required");
-    packingFormatOf(*out); // reject an unknown extension before any work
     const bool json = a.flag("json");
     const Precision precision = parsePrecision(a.text("precision").value_or("long"));
     Interrupt::install();

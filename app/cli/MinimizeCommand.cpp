@@ -1,6 +1,7 @@
 #include "Arguments.hpp"
 #include "Commands.hpp"
 #include "Error.hpp"
+#include "OutputFiles.hpp"
 #include "io/Json.hpp"
 #include "io/PackingFile.hpp"
 #include "minimization/Minimizer.hpp"
@@ -27,11 +28,14 @@ int minimizeFile(Arguments& a, const std::string& in, const std::string& out, bo
     s.useNewton = !a.flag("no-newton");
     s.cancel = Interrupt::flag();
     a.finish();
+    OutputFiles outputs("minimize");
+    outputs.add("-o", out, OutputFiles::Kind::Packing);
     Packing<Real> p = readPacking<Real>(in);
     const MinimizationReport r = minimize(p, s);
     if (r.status == MinimizationStatus::Cancelled)
         throw jamscope::Cancelled("minimize: interrupted");
-    writePacking(out, p);
+    outputs.write(out, [&](const std::string& file) { writePacking(file, p); });
+    outputs.commit();
     JsonObject o;
     o.text("file", out)
         .text("precision", toString(precisionOf<Real>()))
@@ -71,7 +75,6 @@ int minimizeCommand(const std::vector<std::string>& args) {
     if (a.positional().size() != 1 || !out)
         throw UsageError("minimize: give one input file and -o OUT (see --help)");
     const std::string in = a.positional()[0];
-    packingFormatOf(*out);
     const Precision precision =
         precisionName ? parsePrecision(*precisionName) : packingFilePrecision(in);
     Interrupt::install();

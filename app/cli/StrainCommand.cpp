@@ -1,6 +1,7 @@
 #include "Arguments.hpp"
 #include "Commands.hpp"
 #include "Error.hpp"
+#include "OutputFiles.hpp"
 #include "Progress.hpp"
 #include "io/EventsFile.hpp"
 #include "io/PackingFile.hpp"
@@ -33,11 +34,14 @@ it at events. Every contact change is located by bisection to a bracket of TOL (
 most 1e-7; down to 1e-12 or the precision floor) and classified as a point or jump change (see
 docs/events.md). Writes the trajectory (H5MD: positions and observables per step) and the events
 (JSON list); --final also writes the last state as a packing.
-Ctrl-C stops the run and writes everything computed so far.
 
 Defaults: --protocol shear, --ensemble phi (a preset brings its own protocol, ensemble, pressure,
 --to and --step; options given override them). --to is required without a preset.
 Default tolerance: 1e-14 at fixed phi, 1e-13 at fixed pressure (the paper's).
+
+The outputs are checked before the run (file names, not folders; folders that take them) and
+written all or nothing, when the run ends. Ctrl-C or SIGTERM stops the run and writes every step
+computed so far (exit code 130).
 
 Presets are the paper's example systems (resources/presets).
 )";
@@ -129,8 +133,13 @@ template <class Real>
 int strain(Arguments& a, const std::string& in, const std::string& out,
            const std::optional<Preset>& preset) {
     StrainOptions o = parseOptions(a, preset);
+    // Every output is checked and reserved before any work.
+    OutputFiles outputs("strain");
+    outputs.add("-o", out, OutputFiles::Kind::Trajectory);
+    if (o.events)
+        outputs.add("--events", *o.events, OutputFiles::Kind::Events);
     if (o.final)
-        packingFormatOf(*o.final);
+        outputs.add("--final", *o.final, OutputFiles::Kind::Packing);
 
     const Packing<Real> initial = readPacking<Real>(in);
     if (o.spec.ensemble == Ensemble::FixedPressure) {
@@ -146,11 +155,14 @@ int strain(Arguments& a, const std::string& in, const std::string& out,
         runStrain(protocol, o.run, reportTo<Real>(progress, name, start, o.run.target));
     progress.finish();
 
-    writeTrajectory(out, o.spec, result);
+    outputs.write(out, [&](const std::string& file) { writeTrajectory(file, o.spec, result); });
     if (o.events)
-        writeEvents(*o.events, result.events);
+        outputs.write(*o.events,
+                      [&](const std::string& file) { writeEvents(file, result.events); });
     if (o.final)
-        writePacking(*o.final, protocol.state());
+        outputs.write(*o.final,
+                      [&](const std::string& file) { writePacking(file, protocol.state()); });
+    outputs.commit();
     int points = 0, jumps = 0;
     for (const auto& e : result.events)
         (e.type == ChangeType::Point ? points : jumps)++;
@@ -198,7 +210,6 @@ int strainCommand(const std::vector<std::string>& args) {
                          "--help)");
     const std::string in = preset ? preset->packingPath : a.positional()[0];
     packingFormatOf(in);
-    packingFormatOf(*out);
     const Precision precision =
         precisionName ? parsePrecision(*precisionName) : packingFilePrecision(in);
     Interrupt::install();

@@ -5,6 +5,7 @@
 #include "Error.hpp"
 #include <csignal>
 #include <iostream>
+#include <signal.h>
 
 namespace {
 
@@ -20,11 +21,15 @@ Commands:
   strain     apply a quasistatic deformation; find and classify every contact change
 
 Run 'jamscope-cli COMMAND --help' for the options of a command.
-Exit codes: 0 ok, 1 system failure, 2 bad usage or input, 3 not converged (output written),
-130 interrupted.
+Every output is checked before the work (a file name, not a folder; a folder that takes it) and
+written all or nothing.
+Exit codes: 0 ok, 1 system failure (nothing written), 2 bad usage or input (nothing written),
+3 not converged (output written), 130 interrupted by Ctrl-C (SIGINT) or SIGTERM ('strain' writes
+the steps computed so far, the other commands nothing).
 )";
 
 std::atomic<bool> interrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
 
 extern "C" void onInterrupt(int) {
     interrupted.store(true);
@@ -41,7 +46,15 @@ std::string withoutPrefix(const std::string& command, const std::string& message
 namespace jamscope::cli {
 
 void Interrupt::install() {
-    std::signal(SIGINT, onInterrupt);
+    // SIGTERM (kill, a batch system's time limit) is a request to stop like Ctrl-C: the run ends
+    // at the next step and writes what it has. The handler stays installed, so a second signal
+    // does not kill the process half-way through its writes (SIGKILL still does).
+    struct sigaction action {};
+    action.sa_handler = onInterrupt;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESTART;
+    sigaction(SIGINT, &action, nullptr);
+    sigaction(SIGTERM, &action, nullptr);
 }
 const std::atomic<bool>* Interrupt::flag() {
     return &interrupted;
@@ -79,17 +92,19 @@ int main(int argc, char** argv) {
         std::cerr << "jamscope-cli " << e.what() << '\n';
         return BadUsage;
     } catch (const BadInput& e) {
-        std::cerr << "jamscope-cli " << command << ": " << withoutPrefix(command, e.what()) << '\n';
+        std::cerr << "jamscope-cli " << command << ": " << withoutPrefix(command, e.what())
+                  << "; nothing written\n";
         return BadUsage;
     } catch (const Cancelled&) {
         std::cerr << "jamscope-cli " << command << ": interrupted, nothing written\n";
         return Interrupted;
     } catch (const IoError& e) {
-        std::cerr << "jamscope-cli " << command << ": " << withoutPrefix(command, e.what()) << '\n';
+        std::cerr << "jamscope-cli " << command << ": " << withoutPrefix(command, e.what())
+                  << "; nothing written\n";
         return Failure;
     } catch (const std::exception& e) {
         std::cerr << "jamscope-cli " << command << ": error: " << withoutPrefix(command, e.what())
-                  << '\n';
+                  << "; nothing written\n";
         return Failure;
     }
 }

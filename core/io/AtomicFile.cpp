@@ -1,5 +1,6 @@
 #include "io/AtomicFile.hpp"
 #include "Error.hpp"
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
@@ -7,11 +8,14 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <random>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace jamscope {
 
 namespace {
+
+namespace fs = std::filesystem;
 
 std::string reason(int err) {
     return std::strerror(err);
@@ -21,29 +25,57 @@ std::string reason(int err) {
     throw IoError("cannot write '" + path + "': " + why);
 }
 
+fs::path folderOf(const std::string& path) {
+    const fs::path dir = fs::path(path).parent_path();
+    return dir.empty() ? fs::path(".") : dir;
+}
+
+/// The start of every temporary's name for the target path: `.NAME.tmp-`.
+std::string temporaryStem(const std::string& path) {
+    return "." + fs::path(path).filename().string() + ".tmp-";
+}
+
+/// A name for a temporary of path that no other process (the PID) or thread (the counter) uses.
+std::string temporaryName(const std::string& path) {
+    static std::atomic<unsigned> counter{0};
+    static thread_local std::random_device rd;
+    return temporaryStem(path) + std::to_string(::getpid()) + "-" + std::to_string(counter++) +
+           "-" + std::to_string(rd() % 1000000);
+}
+
+/// What keeps the folder of path from taking a new file, for the error message.
+std::string folderProblem(const std::string& path, int err) {
+    const std::string dir = folderOf(path).string();
+    switch (err) {
+    case ENOENT:
+        return "the folder '" + dir + "' does not exist (" + reason(err) + ")";
+    case ENOTDIR:
+        return "'" + dir + "' is not a folder (" + reason(err) + ")";
+    case EACCES:
+    case EPERM:
+    case EROFS:
+        return "the folder '" + dir + "' is not writable (" + reason(err) + ")";
+    default:
+        return reason(err);
+    }
+}
+
 /// Creates a new empty file with a name nobody else can be using. O_EXCL makes the check and the
 /// creation one step; mode 0666 (masked by the umask) gives the final file ordinary permissions,
 /// unlike mkstemp's 0600.
 std::string createTemporary(const std::string& path) {
-    namespace fs = std::filesystem;
-    const fs::path target(path);
-    fs::path dir = target.parent_path();
     // The temporary must live in the target's directory: rename is only atomic within one
     // file system.
-    const std::string stem = "." + target.filename().string() + ".tmp-";
-    static std::atomic<unsigned> counter{0};
-    std::random_device rd;
+    const fs::path dir = folderOf(path);
     for (int attempt = 0; attempt < 100; ++attempt) {
-        const std::string name = stem + std::to_string(::getpid()) + "-" +
-                                 std::to_string(counter++) + "-" + std::to_string(rd() % 1000000);
-        const std::string tmp = (dir / name).string();
+        const std::string tmp = (dir / temporaryName(path)).string();
         const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
         if (fd >= 0) {
             ::close(fd);
             return tmp;
         }
         if (errno != EEXIST)
-            fail(path, reason(errno));
+            fail(path, folderProblem(path, errno));
     }
     fail(path, "could not create a unique temporary file");
 }
@@ -63,9 +95,7 @@ int syncFile(const std::string& file) {
 /// Makes the rename itself durable. Best effort: the new file is already in place, and some
 /// file systems refuse fsync on directories.
 void syncDirectory(const std::string& path) {
-    std::filesystem::path dir = std::filesystem::path(path).parent_path();
-    if (dir.empty())
-        dir = ".";
+    const fs::path dir = folderOf(path);
     const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (fd >= 0) {
         (void)::fsync(fd);
@@ -91,12 +121,20 @@ void writeBytes(const std::string& file, std::string_view contents) {
         throw IoError("short write");
 }
 
+/// Whether path cannot name a file: a name ending in '/', or an existing folder.
+bool namesFolder(const std::string& path) {
+    std::error_code ec;
+    return fs::path(path).filename().empty() || fs::is_directory(path, ec);
+}
+
 } // namespace
 
 void writeAtomically(const std::string& path,
                      const std::function<void(const std::string& tmpPath)>& writer) {
     if (path.empty())
         throw IoError("cannot write a file with an empty name");
+    if (namesFolder(path))
+        fail(path, "it is a folder");
     const std::string tmp = createTemporary(path);
     try {
         try {
@@ -121,6 +159,60 @@ void writeAtomically(const std::string& path,
 
 void writeFileAtomically(const std::string& path, std::string_view contents) {
     writeAtomically(path, [&](const std::string& tmp) { writeBytes(tmp, contents); });
+}
+
+OutputBatch::~OutputBatch() {
+    std::error_code ec;
+    for (const Staged& s : staged_)
+        fs::remove_all(s.folder, ec);
+}
+
+void OutputBatch::stage(const std::string& path) {
+    if (path.empty())
+        throw BadInput("an output file name is empty");
+    if (namesFolder(path))
+        throw BadInput("'" + path + "' is a folder; give a file name");
+    const fs::path dir = folderOf(path);
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        const fs::path folder = dir / temporaryName(path);
+        if (::mkdir(folder.c_str(), 0700) == 0) {
+            staged_.push_back(
+                {path, folder.string(), (folder / fs::path(path).filename()).string()});
+            return;
+        }
+        if (errno != EEXIST)
+            fail(path, folderProblem(path, errno));
+    }
+    fail(path, "could not create a unique staging folder");
+}
+
+void OutputBatch::write(const std::string& path,
+                        const std::function<void(const std::string& file)>& writer) {
+    const auto s = std::find_if(staged_.begin(), staged_.end(),
+                                [&](const Staged& e) { return e.target == path; });
+    if (s == staged_.end())
+        throw std::logic_error("OutputBatch::write: '" + path + "' was not staged");
+    try {
+        writer(s->file);
+    } catch (const IoError& e) {
+        // The writer names the staged file; the user knows the target.
+        std::string message = e.what();
+        for (std::size_t at; (at = message.find(s->file)) != std::string::npos;)
+            message.replace(at, s->file.size(), path);
+        throw IoError(message);
+    }
+}
+
+void OutputBatch::commit() {
+    while (!staged_.empty()) {
+        const Staged& s = staged_.front();
+        if (std::rename(s.file.c_str(), s.target.c_str()) != 0)
+            fail(s.target, reason(errno));
+        syncDirectory(s.target);
+        std::error_code ec;
+        fs::remove_all(s.folder, ec);
+        staged_.erase(staged_.begin());
+    }
 }
 
 } // namespace jamscope

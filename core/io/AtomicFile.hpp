@@ -6,6 +6,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace jamscope {
 
@@ -22,5 +23,39 @@ void writeAtomically(const std::string& path,
 /// bytes ourselves also keeps libraries away from the disk, so no library ever has to recover
 /// from a failed write (see H5mdFile.cpp).
 void writeFileAtomically(const std::string& path, std::string_view contents);
+
+/// All or nothing across several files (a trajectory, its events and the last state): each target
+/// gets a staging folder beside it when it is staged, before any work, so that a folder that
+/// cannot take the file is found at once; the files are written into their staging folders, and
+/// commit() moves them all over their targets once every one of them is complete. Until then no
+/// target is touched; an object destroyed without commit() removes all it staged.
+class OutputBatch {
+public:
+    OutputBatch() = default;
+    OutputBatch(const OutputBatch&) = delete;
+    OutputBatch& operator=(const OutputBatch&) = delete;
+    ~OutputBatch();
+
+    /// Reserves path: IoError naming it if its folder is missing or cannot take a new file,
+    /// BadInput if path is itself a folder.
+    void stage(const std::string& path);
+
+    /// Calls writer with where to write the staged file path: a path with the same file name (so
+    /// the same extension) inside its staging folder. An IoError of the writer is reported under
+    /// path's name; BadInput passes through.
+    void write(const std::string& path, const std::function<void(const std::string& file)>& writer);
+
+    /// Moves every staged file over its target, in the order staged, and removes the staging
+    /// folders. IoError if a staged file was not written or cannot be moved (the targets moved
+    /// before it stay replaced: renames within one folder do not fail for want of space, so this
+    /// happens only if the folder changes under the run).
+    void commit();
+
+private:
+    struct Staged {
+        std::string target, folder, file;
+    };
+    std::vector<Staged> staged_;
+};
 
 } // namespace jamscope

@@ -1,6 +1,9 @@
 #pragma once
-// Conditions for the end-to-end tests of jamscope-cli: a terminal for stderr.
+// Faults and conditions for the end-to-end tests of jamscope-cli (issue 11, standing checks): a
+// terminal for stderr, and the hidden temporaries a write may leave.
 #include <QByteArray>
+#include <QDir>
+#include <QFile>
 #include <QProcess>
 #include <QString>
 #include <QStringList>
@@ -13,6 +16,17 @@
 #include <vector>
 
 namespace faults {
+
+/// The hidden temporaries and staging folders (".NAME.tmp-...") in folder.
+inline QStringList temporaries(const QString& folder) {
+    return QDir(folder).entryList({".*.tmp-*"}, QDir::Files | QDir::Dirs | QDir::Hidden |
+                                                    QDir::System | QDir::NoDotAndDotDot);
+}
+
+inline QByteArray contents(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
 
 struct TerminalRun {
     int code = -1;

@@ -190,6 +190,33 @@ private slots:
         QVERIFY(!QFile::exists(out));
     }
 
+    // ---- outputs (issue 11, items 13 and 18) -------------------------------------------------
+
+    void outputNamingAFolder_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::newRow("generate") << QStringList{"generate", "--crystal", "--phi", "0.92", "-o"};
+        QTest::newRow("minimize") << QStringList{"minimize", path("crystal.xyz"), "-o"};
+        QTest::newRow("convert") << QStringList{"convert", path("crystal.xyz")};
+    }
+    void outputNamingAFolder() {
+        QFETCH(QStringList, args);
+        const Run r = cli(args << dir.path());
+        QCOMPARE(r.code, int(jamscope::BadUsage));
+        QVERIFY2(r.err.contains("'" + dir.path() + "' is a folder; give a file name in it"),
+                 qPrintable(r.err));
+    }
+
+    // The output is checked before the work: no compression step is taken for a file that
+    // cannot be written.
+    void generateChecksItsOutputFirst() {
+        const QString out = path("no/such/dir/x.h5");
+        const Run r = cli({"generate", "--n", "16", "-o", out});
+        QCOMPARE(r.code, int(jamscope::Failure));
+        QVERIFY2(r.err.contains("the folder '" + path("no/such/dir") + "' does not exist"),
+                 qPrintable(r.err));
+        QVERIFY2(!r.err.contains("phi ="), qPrintable(r.err));
+    }
+
     // ---- messages (item 14) -------------------------------------------------------------------
 
     // The real range, its ends open or closed as the validators have them, numbers with their
@@ -215,7 +242,7 @@ private slots:
                                << "--tol must be a number in (0, 1], got '0'";
         QTest::newRow("one prefix")
             << QStringList{"--phi", "0.9", "--pressure", "1e-4"}
-            << "jamscope-cli generate: give exactly one of --phi and --pressure";
+            << "jamscope-cli generate: give exactly one of --phi and --pressure; nothing written";
         // A pressure that seed 4 misses at N = 8 in double: target and closest value with their
         // digits (std::to_string printed both as 0.000000).
         QTest::newRow("closest") << QStringList{"--n",        "8",    "--seed",      "4",
@@ -233,6 +260,18 @@ private slots:
         QVERIFY2(r.err.contains(message), qPrintable(r.err));
         QVERIFY2(!r.err.contains("generate: generate:"), qPrintable(r.err));
         QVERIFY(!QFile::exists(out));
+    }
+
+    // The exit codes are the ones of ExitCodes.hpp, and the help says what they mean.
+    void exitCodesAreDocumented() {
+        const Run h = cli({"--help"});
+        QCOMPARE(h.code, int(jamscope::Ok));
+        QVERIFY2(h.out.contains("Exit codes: 0 ok, 1 system failure (nothing written), 2 bad usage "
+                                "or input (nothing written),\n3 not converged (output written), "
+                                "130 interrupted by Ctrl-C (SIGINT) or SIGTERM"),
+                 qPrintable(h.out));
+        QCOMPARE(cli({"generate", "--n", "0", "-o", path("x.h5")}).code, int(jamscope::BadUsage));
+        QCOMPARE(cli({"nosuch"}).code, int(jamscope::BadUsage));
     }
 
     // --json escapes what JSON cannot hold raw: a file name with a newline, a tab, U+0001,

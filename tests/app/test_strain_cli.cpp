@@ -1,5 +1,6 @@
-// jamscope-cli strain end to end: presets, the events JSON other tools read, bad input, progress,
-// and Ctrl-C keeping everything computed so far in a valid trajectory.
+// jamscope-cli strain end to end: presets, the events JSON other tools read, bad input, and the
+// faults of issue 11: outputs checked before the run and written all or nothing, steps that cannot
+// change the strain, SIGINT, SIGTERM and SIGKILL, a read-only folder, a full disk.
 #include "CliFaults.hpp"
 #include "ExitCodes.hpp"
 #include "ProcessRun.hpp"
@@ -17,6 +18,8 @@
 namespace {
 
 using Run = ProcessRun;
+using faults::contents;
+using faults::temporaries;
 
 Run cli(const QStringList& args) {
     return runProgram(QStringLiteral(JAMSCOPE_CLI), args);
@@ -27,6 +30,40 @@ QJsonArray events(const QString& path) {
     if (!f.open(QIODevice::ReadOnly))
         return {};
     return QJsonDocument::fromJson(f.readAll()).array();
+}
+
+/// Whether the run computed steps: its progress or event lines.
+bool computed(const Run& r) {
+    return r.err.contains(QRegularExpression("strain: (gamma|eta|phi) =")) ||
+           r.err.contains("change at");
+}
+
+/// Starts the crystal preset in steps of 1e-6 (3e5 steps) and waits until it is under way: its
+/// first contact change reported, near eta = 1.9e-4 (a fixed delay raced the start-up on a loaded
+/// machine).
+bool startLongRun(QProcess& p, const QStringList& outputs) {
+    p.start(QStringLiteral(JAMSCOPE_CLI),
+            QStringList{"strain", "--preset", "crystal", "--step", "1e-6"} + outputs);
+    if (!p.waitForStarted())
+        return false;
+    p.setReadChannel(QProcess::StandardError);
+    QByteArray err;
+    QElapsedTimer clock;
+    clock.start();
+    while (!err.contains("change at") && clock.elapsed() < 120000 &&
+           p.state() == QProcess::Running) {
+        p.waitForReadyRead(1000);
+        err += p.readAllStandardError();
+    }
+    return err.contains("change at") && p.state() == QProcess::Running;
+}
+
+/// Sends the signal and returns the exit code, -1 if the process died of a signal.
+int stop(QProcess& p, int signal) {
+    ::kill(static_cast<pid_t>(p.processId()), signal);
+    if (!p.waitForFinished(60000))
+        return -2;
+    return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
 }
 
 } // namespace
@@ -147,6 +184,73 @@ private slots:
         QVERIFY(u.err.contains("available"));
     }
 
+    // ---- outputs: checked before the run, written all or nothing (issue 11, items 13 and 18) ----
+
+    void outputsAreCheckedBeforeTheRun_data() {
+        QTest::addColumn<QStringList>("outputs");
+        QTest::addColumn<int>("code");
+        QTest::addColumn<QString>("message");
+        QTest::addColumn<QString>("absent"); // a file that must not appear
+        QTest::newRow("missing folder")
+            << QStringList{"-o", path("no/such/s.h5")} << int(jamscope::Failure)
+            << "the folder '" + path("no/such") + "' does not exist" << path("no");
+        QTest::newRow("-o is a folder") << QStringList{"-o", dir.path()} << int(jamscope::BadUsage)
+                                        << "-o '" + dir.path() + "' is a folder" << QString();
+        QTest::newRow("--events is a folder")
+            << QStringList{"-o", path("s2.h5"), "--events", dir.path()} << int(jamscope::BadUsage)
+            << "--events '" + dir.path() + "' is a folder" << path("s2.h5");
+        QTest::newRow("--final in a missing folder")
+            << QStringList{"-o", path("s3.h5"), "--final", path("nodir/f.xyz")}
+            << int(jamscope::Failure) << "does not exist" << path("s3.h5");
+        QTest::newRow("trajectory named .xyz")
+            << QStringList{"-o", path("s4.xyz")} << int(jamscope::BadUsage) << "H5MD"
+            << path("s4.xyz");
+    }
+    void outputsAreCheckedBeforeTheRun() {
+        QFETCH(QStringList, outputs);
+        QFETCH(int, code);
+        QFETCH(QString, message);
+        QFETCH(QString, absent);
+        const QStringList before = QDir(dir.path()).entryList(QDir::AllEntries | QDir::Hidden);
+        const Run r = cli(QStringList{"strain", path("g.h5"), "--to", "0.001"} + outputs);
+        QCOMPARE(r.code, code);
+        QVERIFY2(r.err.contains(message), qPrintable(r.err));
+        QVERIFY2(!computed(r), qPrintable(r.err));
+        if (!absent.isEmpty())
+            QVERIFY(!QFile::exists(absent));
+        QCOMPARE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::Hidden), before);
+    }
+
+    // A write that fails at the end of the run (here: the staging folder of one output removed
+    // under the run) leaves every old output as it was, and the message says so.
+    void aFailedWriteLeavesNothing_data() {
+        QTest::addColumn<QString>("failing");
+        QTest::newRow("--events") << "--events";
+        QTest::newRow("--final") << "--final";
+    }
+    void aFailedWriteLeavesNothing() {
+        QFETCH(QString, failing);
+        const QString sub = path("failing");
+        QDir(dir.path()).mkpath("failing");
+        const QString t = path("w.h5"), e = (failing == "--events" ? sub : dir.path()) + "/w.json",
+                      f = (failing == "--final" ? sub : dir.path()) + "/w.xyz";
+        const QStringList outputs{"-o", t, "--events", e, "--final", f};
+        QCOMPARE(cli(QStringList{"strain", path("g.h5"), "--to", "1e-4"} + outputs).code, 0);
+        const QByteArray oldT = contents(t), oldE = contents(e), oldF = contents(f);
+        QProcess p;
+        QVERIFY(startLongRun(p, outputs));
+        const QStringList staged = temporaries(sub);
+        QCOMPARE(staged.size(), 1);
+        QVERIFY(QDir(sub + "/" + staged[0]).removeRecursively());
+        QCOMPARE(stop(p, SIGINT), int(jamscope::Failure));
+        const QString err = QString::fromUtf8(p.readAllStandardError());
+        const QString target = failing == "--events" ? e : f;
+        QVERIFY2(err.contains("cannot write '" + target + "'") && err.contains("nothing written"),
+                 qPrintable(err));
+        QVERIFY(contents(t) == oldT && contents(e) == oldE && contents(f) == oldF);
+        QVERIFY(temporaries(dir.path()).isEmpty() && temporaries(sub).isEmpty());
+    }
+
     // ---- usage and messages (item 14) ---------------------------------------------------------
 
     // --protocol and --ensemble are optional, with the defaults the help states.
@@ -185,32 +289,28 @@ private slots:
                  qPrintable(log.err));
     }
 
-    // Ctrl-C: the run stops, and the trajectory so far is written and readable.
+    // ---- faults (issue 11, standing checks; items 13 and 19) ----------------------------------
+
+    // Ctrl-C and SIGTERM alike: the run stops and writes every step so far, leaving no temporary.
+    void interruptKeepsAValidTrajectory_data() {
+        QTest::addColumn<int>("signal");
+        QTest::newRow("SIGINT") << SIGINT;
+        QTest::newRow("SIGTERM") << SIGTERM;
+    }
     void interruptKeepsAValidTrajectory() {
-        const QString out = path("long.h5");
+        QFETCH(int, signal);
+        const QString out = path("long.h5"), ev = path("long.json"), final = path("long.xyz");
+        QFile::remove(out);
         QProcess p;
-        p.start(QStringLiteral(JAMSCOPE_CLI),
-                {"strain", "--preset", "crystal", "--step", "1e-6", "-o", out});
-        QVERIFY(p.waitForStarted());
-        // Interrupt only once the run is under way (its first contact change reported, near
-        // eta = 1.9e-4): a fixed delay raced the start-up on a loaded machine.
-        p.setReadChannel(QProcess::StandardError);
-        QByteArray err;
-        QElapsedTimer clock;
-        clock.start();
-        while (!err.contains("change at") && clock.elapsed() < 120000 &&
-               p.state() == QProcess::Running) {
-            p.waitForReadyRead(1000);
-            err += p.readAllStandardError();
-        }
-        QVERIFY2(err.contains("change at"), err.constData());
-        QCOMPARE(p.state(), QProcess::Running);
-        ::kill(static_cast<pid_t>(p.processId()), SIGINT);
-        QVERIFY(p.waitForFinished(60000));
-        QCOMPARE(p.exitCode(), 130);
+        QVERIFY(startLongRun(p, {"-o", out, "--events", ev, "--final", final}));
+        QCOMPARE(stop(p, signal), int(jamscope::Interrupted));
+        QVERIFY(QString::fromUtf8(p.readAllStandardError()).contains("interrupted; the "));
         const auto t = jamscope::readTrajectory<long double>(out.toStdString());
         QVERIFY(t.frames.size() >= 2);
         QVERIFY(t.observables.back().strain > 0);
+        QVERIFY(events(ev).size() >= 1);
+        QCOMPARE(cli({"measure", final, "--json"}).code, 0);
+        QVERIFY(temporaries(dir.path()).isEmpty());
     }
 };
 

@@ -1,0 +1,37 @@
+#pragma once
+// The files one command writes, checked before any work and written all or nothing (issue 11,
+// item 13). Each output must be a file name (not a folder) with an extension its kind knows, in a
+// folder that takes new files. The outputs are staged beside their targets at once and put in
+// place together by commit() (io/AtomicFile.hpp, OutputBatch); a command that fails or is killed
+// before that leaves every old file as it was.
+#include "io/AtomicFile.hpp"
+#include <functional>
+#include <string>
+
+namespace jamscope::cli {
+
+class OutputFiles {
+public:
+    enum class Kind { Packing, Trajectory, Events };
+
+    explicit OutputFiles(std::string command) : command_(std::move(command)) {}
+
+    /// Checks the output given by option (e.g. "-o", "--events") and reserves it. UsageError for
+    /// a bad name, IoError if its folder cannot take it.
+    void add(const std::string& option, const std::string& path, Kind kind);
+    /// Writes the output path by writer(file): file is where it waits for commit().
+    void write(const std::string& path,
+               const std::function<void(const std::string& file)>& writer) {
+        batch_.write(path, writer);
+    }
+    /// Puts every output in place.
+    void commit() { batch_.commit(); }
+
+private:
+    void checkKind(const std::string& option, const std::string& path, Kind kind) const;
+
+    std::string command_;
+    OutputBatch batch_;
+};
+
+} // namespace jamscope::cli
