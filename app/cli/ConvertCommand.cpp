@@ -12,7 +12,7 @@ int convertCommand(const std::vector<std::string>& args) {
         std::cout << "Usage: jamscope-cli convert IN OUT [--precision double|long]\n\n"
                      "Converts a packing between H5MD (.h5, .h5md) and extended XYZ (.xyz), by "
                      "extension.\nEvery value is kept bit for bit in the file's precision unless "
-                     "--precision is given.\n";
+                     "--precision is given. OUT may not be IN.\n";
         return Ok;
     }
     const auto precisionName = a.text("precision");
@@ -21,6 +21,7 @@ int convertCommand(const std::vector<std::string>& args) {
         throw UsageError("convert: give IN and OUT (see --help)");
     const std::string in = a.positional()[0], out = a.positional()[1];
     OutputFiles outputs("convert");
+    outputs.input("the input IN", in);
     outputs.add("OUT", out, OutputFiles::Kind::Packing);
     const Precision precision =
         precisionName ? parsePrecision(*precisionName) : packingFilePrecision(in);

@@ -29,6 +29,7 @@ int minimizeFile(Arguments& a, const std::string& in, const std::string& out, bo
     s.cancel = Interrupt::flag();
     a.finish();
     OutputFiles outputs("minimize");
+    outputs.input("the input IN", in);
     outputs.add("-o", out, OutputFiles::Kind::Packing);
     Packing<Real> p = readPacking<Real>(in);
     const MinimizationReport r = minimize(p, s);

@@ -1,12 +1,14 @@
 #pragma once
 // The files one command writes, checked before any work and written all or nothing (issue 11,
-// item 13). Each output must be a file name (not a folder) with an extension its kind knows, in a
-// folder that takes new files. The outputs are staged beside their targets at once and put in
+// items 13 and 18). Each output must be a file name (not a folder) with an extension its kind
+// knows, in a folder that takes new files, and must name neither an input nor another output, also
+// through a symbolic or hard link. The outputs are staged beside their targets at once and put in
 // place together by commit() (io/AtomicFile.hpp, OutputBatch); a command that fails or is killed
 // before that leaves every old file as it was.
 #include "io/AtomicFile.hpp"
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace jamscope::cli {
 
@@ -16,6 +18,8 @@ public:
 
     explicit OutputFiles(std::string command) : command_(std::move(command)) {}
 
+    /// A file the command reads (label: what it is, e.g. "the input IN"); no output may name it.
+    void input(const std::string& label, const std::string& path);
     /// Checks the output given by option (e.g. "-o", "--events") and reserves it. UsageError for
     /// a bad name, IoError if its folder cannot take it.
     void add(const std::string& option, const std::string& path, Kind kind);
@@ -28,9 +32,13 @@ public:
     void commit() { batch_.commit(); }
 
 private:
+    struct Named {
+        std::string label, path;
+    };
     void checkKind(const std::string& option, const std::string& path, Kind kind) const;
 
     std::string command_;
+    std::vector<Named> inputs_, outputs_;
     OutputBatch batch_;
 };
 

@@ -39,9 +39,9 @@ Defaults: --protocol shear, --ensemble phi (a preset brings its own protocol, en
 --to and --step; options given override them). --to is required without a preset.
 Default tolerance: 1e-14 at fixed phi, 1e-13 at fixed pressure (the paper's).
 
-The outputs are checked before the run (file names, not folders; folders that take them) and
-written all or nothing, when the run ends. Ctrl-C or SIGTERM stops the run and writes every step
-computed so far (exit code 130).
+The outputs are checked before the run (file names, not folders; folders that take them; none
+naming IN or another output) and written all or nothing, when the run ends. Ctrl-C or SIGTERM
+stops the run and writes every step computed so far (exit code 130).
 
 Presets are the paper's example systems (resources/presets).
 )";
@@ -135,6 +135,7 @@ int strain(Arguments& a, const std::string& in, const std::string& out,
     StrainOptions o = parseOptions(a, preset);
     // Every output is checked and reserved before any work.
     OutputFiles outputs("strain");
+    outputs.input(preset ? "the preset's packing" : "the input", in);
     outputs.add("-o", out, OutputFiles::Kind::Trajectory);
     if (o.events)
         outputs.add("--events", *o.events, OutputFiles::Kind::Events);

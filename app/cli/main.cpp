@@ -21,8 +21,8 @@ Commands:
   strain     apply a quasistatic deformation; find and classify every contact change
 
 Run 'jamscope-cli COMMAND --help' for the options of a command.
-Every output is checked before the work (a file name, not a folder; a folder that takes it) and
-written all or nothing.
+Every output is checked before the work (a file name, not a folder; a folder that takes it; not
+the input nor another output) and written all or nothing.
 Exit codes: 0 ok, 1 system failure (nothing written), 2 bad usage or input (nothing written),
 3 not converged (output written), 130 interrupted by Ctrl-C (SIGINT) or SIGTERM ('strain' writes
 the steps computed so far, the other commands nothing).

@@ -7,6 +7,7 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <unistd.h>
 
 namespace {
 
@@ -215,6 +216,31 @@ private slots:
         QVERIFY2(r.err.contains("the folder '" + path("no/such/dir") + "' does not exist"),
                  qPrintable(r.err));
         QVERIFY2(!r.err.contains("phi ="), qPrintable(r.err));
+    }
+
+    void outputMayNotBeTheInput_data() {
+        QTest::addColumn<QStringList>("args");
+        const QString in = path("crystal.xyz");
+        QTest::newRow("minimize") << QStringList{"minimize", in, "-o", in};
+        QTest::newRow("minimize, a hard link")
+            << QStringList{"minimize", path("hard.xyz"), "-o", in};
+        QTest::newRow("convert") << QStringList{
+            "convert", in, dir.path() + "/../" + QDir(dir.path()).dirName() + "/crystal.xyz"};
+    }
+    void outputMayNotBeTheInput() {
+        QFETCH(QStringList, args);
+        const QString in = path("crystal.xyz");
+        if (!QFile::exists(path("hard.xyz")))
+            QCOMPARE(::link(qPrintable(in), qPrintable(path("hard.xyz"))), 0);
+        QFile f(in);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray before = f.readAll();
+        f.close();
+        const Run r = cli(args);
+        QCOMPARE(r.code, int(jamscope::BadUsage));
+        QVERIFY2(r.err.contains("is the input IN; writing it would destroy it"), qPrintable(r.err));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QVERIFY(f.readAll() == before);
     }
 
     // ---- messages (item 14) -------------------------------------------------------------------

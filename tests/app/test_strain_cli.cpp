@@ -221,6 +221,45 @@ private slots:
         QCOMPARE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::Hidden), before);
     }
 
+    // Each row works on its own copy of the input (in.h5, in.xyz), with a hard and a symbolic
+    // link to it, so that an old run that overwrote it spoils no other test.
+    void outputsMayNotNameTheInputOrEachOther_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("message");
+        const QString in = path("in/in.h5"), t = path("in/t.h5");
+        QTest::newRow("-o and --events alike")
+            << QStringList{in, "-o", t, "--events", t} << "-o and --events name the same file";
+        QTest::newRow("-o and --final alike, spelt differently")
+            << QStringList{in, "-o", t, "--final", path("in/./sub/../t.h5")}
+            << "-o and --final name the same file";
+        QTest::newRow("--events over the input")
+            << QStringList{path("in/in.xyz"), "-o", t, "--events", path("in/in.xyz")}
+            << "is the input";
+        QTest::newRow("-o over the input") << QStringList{in, "-o", in} << "is the input";
+        QTest::newRow("-o over a hard link to the input")
+            << QStringList{in, "-o", path("in/hard.h5")} << "is the input";
+        QTest::newRow("--final over a symbolic link to the input")
+            << QStringList{in, "-o", t, "--final", path("in/soft.h5")} << "is the input";
+    }
+    void outputsMayNotNameTheInputOrEachOther() {
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        const QString folder = path("in");
+        QVERIFY(QDir(folder).removeRecursively() && QDir(dir.path()).mkpath("in/sub"));
+        QVERIFY(QFile::copy(path("g.h5"), folder + "/in.h5"));
+        QVERIFY(QFile::copy(path("g.xyz"), folder + "/in.xyz"));
+        QCOMPARE(::link(qPrintable(folder + "/in.h5"), qPrintable(folder + "/hard.h5")), 0);
+        QVERIFY(QFile::link(folder + "/in.h5", folder + "/soft.h5"));
+        const Run r = cli(QStringList{"strain"} + args + QStringList{"--to", "0.001"});
+        QCOMPARE(r.code, int(jamscope::BadUsage));
+        QVERIFY2(r.err.contains(message), qPrintable(r.err));
+        QVERIFY2(!computed(r), qPrintable(r.err));
+        QVERIFY(contents(folder + "/in.h5") == contents(path("g.h5")));
+        QVERIFY(contents(folder + "/in.xyz") == contents(path("g.xyz")));
+        QVERIFY(!QFile::exists(folder + "/t.h5"));
+        QVERIFY(temporaries(folder).isEmpty());
+    }
+
     // A write that fails at the end of the run (here: the staging folder of one output removed
     // under the run) leaves every old output as it was, and the message says so.
     void aFailedWriteLeavesNothing_data() {
