@@ -48,7 +48,8 @@ namespace jamscope::cli {
 void Interrupt::install() {
     // SIGTERM (kill, a batch system's time limit) is a request to stop like Ctrl-C: the run ends
     // at the next step and writes what it has. The handler stays installed, so a second signal
-    // does not kill the process half-way through its writes (SIGKILL still does).
+    // does not kill the process half-way through its writes (SIGKILL still does; the next write
+    // of the same file removes what that leaves, io/AtomicFile.hpp).
     struct sigaction action {};
     action.sa_handler = onInterrupt;
     sigemptyset(&action.sa_mask);

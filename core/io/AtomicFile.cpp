@@ -2,7 +2,9 @@
 #include "Error.hpp"
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
@@ -41,6 +43,25 @@ std::string temporaryName(const std::string& path) {
     static thread_local std::random_device rd;
     return temporaryStem(path) + std::to_string(::getpid()) + "-" + std::to_string(counter++) +
            "-" + std::to_string(rd() % 1000000);
+}
+
+/// The PID in a temporary's name `.NAME.tmp-PID-...`, or 0 if entry is not a temporary of NAME.
+long temporaryOwner(const std::string& entry, const std::string& stem) {
+    if (entry.compare(0, stem.size(), stem) != 0)
+        return 0;
+    std::size_t k = stem.size();
+    long pid = 0;
+    // Nine digits at most: PIDs are below 2^22 on Linux, and no overflow.
+    while (k < entry.size() && k < stem.size() + 9 &&
+           std::isdigit(static_cast<unsigned char>(entry[k])))
+        pid = 10 * pid + (entry[k++] - '0');
+    return k > stem.size() && k < entry.size() && entry[k] == '-' ? pid : 0;
+}
+
+/// Whether no process with this PID exists (kill with signal 0 only checks; EPERM means it exists
+/// but belongs to someone else).
+bool processGone(long pid) {
+    return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
 }
 
 /// What keeps the folder of path from taking a new file, for the error message.
@@ -129,12 +150,26 @@ bool namesFolder(const std::string& path) {
 
 } // namespace
 
+void removeStaleTemporaries(const std::string& path) {
+    const std::string stem = temporaryStem(path);
+    std::vector<fs::path> stale;
+    std::error_code ec;
+    for (fs::directory_iterator it(folderOf(path), ec), end; !ec && it != end; it.increment(ec)) {
+        const long pid = temporaryOwner(it->path().filename().string(), stem);
+        if (pid > 0 && pid != ::getpid() && processGone(pid))
+            stale.push_back(it->path());
+    }
+    for (const fs::path& p : stale)
+        fs::remove_all(p, ec); // a file or a staging folder; symbolic links are not followed
+}
+
 void writeAtomically(const std::string& path,
                      const std::function<void(const std::string& tmpPath)>& writer) {
     if (path.empty())
         throw IoError("cannot write a file with an empty name");
     if (namesFolder(path))
         fail(path, "it is a folder");
+    removeStaleTemporaries(path);
     const std::string tmp = createTemporary(path);
     try {
         try {
@@ -172,6 +207,7 @@ void OutputBatch::stage(const std::string& path) {
         throw BadInput("an output file name is empty");
     if (namesFolder(path))
         throw BadInput("'" + path + "' is a folder; give a file name");
+    removeStaleTemporaries(path);
     const fs::path dir = folderOf(path);
     for (int attempt = 0; attempt < 100; ++attempt) {
         const fs::path folder = dir / temporaryName(path);

@@ -3,6 +3,10 @@
 // A writer fills a temporary file next to the target; only when it has succeeded and the data is
 // on disk does the temporary replace the target in one rename. A crash, an exception or a full disk
 // therefore leaves either the old target or the complete new one, never a torn file.
+//
+// Temporaries are named `.NAME.tmp-PID-...` beside the target NAME. A process killed while it
+// writes (SIGKILL, a power loss) cannot remove its own; the next write of the same target removes
+// those whose PID no longer runs.
 #include <functional>
 #include <string>
 #include <string_view>
@@ -23,6 +27,11 @@ void writeAtomically(const std::string& path,
 /// bytes ourselves also keeps libraries away from the disk, so no library ever has to recover
 /// from a failed write (see H5mdFile.cpp).
 void writeFileAtomically(const std::string& path, std::string_view contents);
+
+/// Removes the temporaries of path (files or staging folders named `.NAME.tmp-PID-...` in its
+/// folder) whose process PID no longer exists. Best effort: what cannot be removed stays. Called by
+/// every write of path; exposed for tests and for callers that stage their own files.
+void removeStaleTemporaries(const std::string& path);
 
 /// All or nothing across several files (a trajectory, its events and the last state): each target
 /// gets a staging folder beside it when it is staged, before any work, so that a folder that

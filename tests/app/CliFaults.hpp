@@ -1,6 +1,7 @@
 #pragma once
 // Faults and conditions for the end-to-end tests of jamscope-cli (issue 11, standing checks): a
 // terminal for stderr, and the hidden temporaries a write may leave.
+#include "../core/DeadProcess.hpp"
 #include <QByteArray>
 #include <QDir>
 #include <QFile>

@@ -38,6 +38,12 @@ bool computed(const Run& r) {
            r.err.contains("change at");
 }
 
+void writeText(const QString& path, const QByteArray& text) {
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(text);
+}
+
 /// Starts the crystal preset in steps of 1e-6 (3e5 steps) and waits until it is under way: its
 /// first contact change reported, near eta = 1.9e-4 (a fixed delay raced the start-up on a loaded
 /// machine).
@@ -350,6 +356,34 @@ private slots:
         QVERIFY(events(ev).size() >= 1);
         QCOMPARE(cli({"measure", final, "--json"}).code, 0);
         QVERIFY(temporaries(dir.path()).isEmpty());
+    }
+
+    // SIGKILL cannot be handled: the old output stays as it was, the killed run's staging stays
+    // behind, and the next run of the same output removes it (and any temporary of that name
+    // whose process is gone, such as one a write killed half-way left).
+    void sigkillKeepsTheOldFileAndTheNextRunCleansUp() {
+        const QString out = path("kill.h5");
+        QCOMPARE(cli({"strain", path("g.h5"), "--to", "1e-4", "-o", out}).code, 0);
+        const QByteArray old = contents(out);
+        QProcess p;
+        QVERIFY(startLongRun(p, {"-o", out}));
+        QCOMPARE(stop(p, SIGKILL), -1);
+        QVERIFY(contents(out) == old);
+        QCOMPARE(temporaries(dir.path()).size(), 1);
+        writeText(path(".kill.h5.tmp-" + QString::number(testing::deadPid()) + "-0-123456"),
+                  "half a file");
+        // A temporary of another file, and one of a process that still runs, stay.
+        const QString other = path(".other.h5.tmp-" + QString::number(testing::deadPid()) + "-0-1");
+        const QString running = path(".kill.h5.tmp-" + QString::number(::getpid()) + "-0-1");
+        writeText(other, "");
+        writeText(running, "");
+        QCOMPARE(temporaries(dir.path()).size(), 4);
+        const Run r = cli({"strain", path("g.h5"), "--to", "2e-4", "-o", out});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QCOMPARE(temporaries(dir.path()),
+                 (QStringList{QFileInfo(running).fileName(), QFileInfo(other).fileName()}));
+        QVERIFY(QFile::remove(other) && QFile::remove(running));
+        QCOMPARE(jamscope::readTrajectory<double>(out.toStdString()).frames.size(), std::size_t(3));
     }
 };
 

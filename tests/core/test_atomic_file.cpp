@@ -1,11 +1,14 @@
-// All-or-nothing output (io/AtomicFile.hpp): an OutputBatch puts several files in place together
-// or not at all (issue 11, item 13).
+// All-or-nothing output (io/AtomicFile.hpp): the temporaries a killed writer leaves are removed by
+// the next write of the same file, and an OutputBatch puts several files in place together or not
+// at all (issue 11, items 13, 18 and 19).
+#include "DeadProcess.hpp"
 #include "Error.hpp"
 #include "io/AtomicFile.hpp"
 #include <QDir>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <fstream>
+#include <unistd.h>
 
 using namespace jamscope;
 
@@ -36,6 +39,26 @@ private slots:
         for (const QString& e : entries())
             QVERIFY(QFileInfo(dir_.filePath(e)).isDir() ? QDir(dir_.filePath(e)).removeRecursively()
                                                         : QFile::remove(dir_.filePath(e)));
+    }
+
+    // Only temporaries of the target whose process is gone go: not those of a running process
+    // (this one; init, PID 1), of another file, or names that only look alike.
+    void staleTemporariesOfTheTargetAreRemoved() {
+        const QString dead = QString::number(testing::deadPid());
+        const QString mine = QString::number(::getpid());
+        const QStringList stale{".p.h5.tmp-" + dead + "-0-1", ".p.h5.tmp-" + dead + "-3-77"};
+        const QStringList kept{".p.h5.tmp-" + mine + "-0-1", ".p.h5.tmp-1-0-1",
+                               ".q.h5.tmp-" + dead + "-0-1", ".p.h5.tmp-x" + dead + "-0-1",
+                               ".p.h5.tmp-" + dead,          "p.h5.tmp-" + dead + "-0-1"};
+        for (const QString& name : stale + kept)
+            writeText(file(name), "half a file");
+        QVERIFY(QDir(dir_.path()).mkdir(".p.h5.tmp-" + dead + "-9-9")); // a staging folder
+        writeText(file(".p.h5.tmp-" + dead + "-9-9/p.h5"), "staged");
+        writeFileAtomically(file("p.h5"), "new");
+        QStringList expected = kept + QStringList{"p.h5"};
+        expected.sort();
+        QCOMPARE(entries(), expected);
+        QCOMPARE(readText(file("p.h5")), std::string("new"));
     }
 
     void aFolderIsNotAFile() {
