@@ -9,7 +9,9 @@
 #include "protocols/Preset.hpp"
 #include "protocols/StrainRun.hpp"
 #include <cmath>
+#include <filesystem>
 #include <iostream>
+#include <limits>
 #include <optional>
 
 namespace jamscope::cli {
@@ -28,12 +30,13 @@ Applies a quasistatic deformation to the packing in IN (the paper's Sec. II): ea
 affine map followed by minimization of U (fixed phi) or H = U + p_t A (fixed pressure, p_t from
 --pressure, or the packing's own pressure if omitted). The strain is gamma (shear), eta
 (polydispersity) or phi (compression, fixed phi only); --to is the final strain, which may be
-below the start (strain reversal). --step D takes uniform steps (default 1e-4); --adaptive grows
-the step while the contact network is unchanged and the linear-response prediction holds, and cuts
-it at events. Every contact change is located by bisection to a bracket of TOL (default 1e-9, at
-most 1e-7; down to 1e-12 or the precision floor) and classified as a point or jump change (see
-docs/events.md). Writes the trajectory (H5MD: positions and observables per step) and the events
-(JSON list); --final also writes the last state as a packing.
+below the start (strain reversal), and the run ends exactly there. --step D takes uniform steps
+(default 1e-4); a step too small to change the strain at the precision used is refused. --adaptive
+grows the step while the contact network is unchanged and the linear-response prediction holds,
+and cuts it at events. Every contact change is located by bisection to a bracket of TOL (default
+1e-9, at most 1e-7; down to 1e-12 or the precision floor) and classified as a point or jump change
+(see docs/events.md). Writes the trajectory (H5MD: positions and observables per step) and the
+events (JSON list); --final also writes the last state as a packing.
 
 Defaults: --protocol shear, --ensemble phi (a preset brings its own protocol, ensemble, pressure,
 --to and --step; options given override them). --to is required without a preset.
@@ -49,6 +52,18 @@ Presets are the paper's example systems (resources/presets).
 const Range pressureRange = Range::open(0, 1);
 const Range targetRange = Range::closed(-1e6, 1e6);
 const Range stepRange = Range::closed(1e-15, 1);
+
+/// A preset's value, checked as the option that would override it is.
+double presetValue(const Preset& preset, const std::string& option, const Range& range,
+                   double value) {
+    if (!range.contains(value)) {
+        const std::string file =
+            (std::filesystem::path(presetFolder()) / (preset.name + ".preset")).string();
+        throw UsageError(rangeMessage("strain", option, range, numberText(value)) + " (from '" +
+                         option + "' in the preset " + file + ")");
+    }
+    return value;
+}
 
 /// What the options (and the preset) ask for, checked before any file is read.
 struct StrainOptions {
@@ -70,12 +85,12 @@ StrainOptions parseOptions(Arguments& a, const std::optional<Preset>& preset) {
     o.pressure = a.real("pressure", pressureRange);
     if (!o.pressure && preset && preset->ensemble == Ensemble::FixedPressure &&
         spec.ensemble == Ensemble::FixedPressure)
-        o.pressure = preset->pressure;
+        o.pressure = presetValue(*preset, "pressure", pressureRange, preset->pressure);
     if (o.pressure && spec.ensemble != Ensemble::FixedPressure)
         throw UsageError("strain: --pressure needs --ensemble pressure");
     std::optional<double> to = a.real("to", targetRange);
     if (!to && preset)
-        to = preset->to;
+        to = presetValue(*preset, "to", targetRange, preset->to);
     if (!to)
         throw UsageError("strain: --to Q (the final strain) is required");
     o.run.target = *to;
@@ -83,7 +98,9 @@ StrainOptions parseOptions(Arguments& a, const std::optional<Preset>& preset) {
     const auto step = a.real("step", stepRange);
     if (step && o.run.adaptive)
         throw UsageError("strain: give --step or --adaptive, not both");
-    o.run.step = step ? *step : preset ? preset->step : 1e-4;
+    o.run.step = step     ? *step
+                 : preset ? presetValue(*preset, "step", stepRange, preset->step)
+                          : 1e-4;
     o.run.refine = a.real("refine", Range::closed(1e-15, 1e-7)).value_or(1e-9);
     const double defaultTol = spec.ensemble == Ensemble::FixedPressure ? 1e-13 : 1e-14;
     spec.minimizer.tolerance = a.real("tol", Range::openBelow(0, 1)).value_or(defaultTol);
@@ -93,6 +110,19 @@ StrainOptions parseOptions(Arguments& a, const std::optional<Preset>& preset) {
     spec.minimizer.cancel = Interrupt::flag();
     o.run.cancel = Interrupt::flag();
     return o;
+}
+
+/// Refuses, before the first step, a run that cannot end: a step that cannot change the strain at
+/// this precision, or more uniform steps than the run allows.
+void checkRun(const RunSettings& run, double start, int digits) {
+    run.validate(start, digits);
+    const double steps = std::ceil(std::abs(run.target - start) / run.step);
+    if (!run.adaptive && steps > static_cast<double>(run.maxSteps))
+        throw UsageError("strain: the run from " + numberText(start) + " to " +
+                         numberText(run.target) + " in steps of " + numberText(run.step) +
+                         " would take " + numberText(steps) + " steps, more than the limit of " +
+                         numberText(static_cast<double>(run.maxSteps)) +
+                         "; use a larger --step or --adaptive");
 }
 
 template <class Real>
@@ -150,6 +180,7 @@ int strain(Arguments& a, const std::string& in, const std::string& out,
     }
     QuasistaticProtocol<Real> protocol(initial, o.spec);
     const double start = protocol.strain();
+    checkRun(o.run, start, std::numeric_limits<Real>::digits);
     const std::string name = strainName(o.spec.protocol);
     Progress progress;
     const RunResult<Real> result =

@@ -1,6 +1,8 @@
 #include "protocols/StrainRun.hpp"
 #include "Error.hpp"
+#include "NumberText.hpp"
 #include <cmath>
+#include <limits>
 
 namespace jamscope {
 
@@ -11,6 +13,30 @@ void RunSettings::validate() const {
         throw BadInput("the strain step must be finite and > 0");
     if (!(refine > 0) || !(maxStep > 0) || !(minStep > 0) || !(predictionTolerance > 0))
         throw BadInput("refinement width, step limits and prediction tolerance must be > 0");
+}
+
+namespace {
+
+/// Half the spacing of the numbers of `digits` binary digits at |q|: a step that is not larger
+/// leaves q + step == q (round to nearest).
+double halfSpacing(double q, int digits) {
+    return q == 0 ? 0 : std::ldexp(1.0, std::ilogb(q) - digits);
+}
+
+} // namespace
+
+void RunSettings::validate(double start, int digits) const {
+    validate();
+    if (!std::isfinite(start))
+        throw BadInput("the starting strain must be finite");
+    const double scale = std::max(std::abs(start), std::abs(target));
+    const double floor = halfSpacing(scale, digits);
+    const std::string precision = digits > std::numeric_limits<double>::digits ? "long" : "double";
+    if (step <= floor)
+        throw BadInput("the strain step " + numberText(step) +
+                       " cannot change the strain: at |q| = " + numberText(scale) +
+                       " numbers of precision " + precision + " are " + numberText(2 * floor) +
+                       " apart, and a step must exceed half of that, " + numberText(floor));
 }
 
 namespace {
@@ -44,21 +70,32 @@ private:
         const double start = protocol_.strain();
         const double direction = s_.target >= start ? 1.0 : -1.0;
         double dq = s_.step;
-        const double eps = 1e-15 * std::max(1.0, std::abs(s_.target));
-        for (long k = 0; direction * (s_.target - protocol_.strain()) > eps; ++k) {
+        // The run ends with the step that goes to the target, exactly there up to the rounding of
+        // the strain, whatever the step and the strain's size (a run of steps of 1e-15 to 1e-11
+        // ends at 1e-11, not a step before). A target closer than a tiny part of a step is there.
+        const double eps = 1e-9 * s_.step;
+        bool reached = false;
+        for (long k = 0; !reached && direction * (s_.target - protocol_.strain()) > eps; ++k) {
             if (k >= s_.maxSteps)
                 return stop("step limit reached");
             if (cancelled())
                 return cancel();
             const double q = protocol_.strain();
-            const double h = direction * std::min(dq, direction * (s_.target - q));
+            // A remainder within the rounding drift of many steps (a thousandth of one) joins the
+            // last step rather than making a sliver of a step.
+            const double remaining = direction * (s_.target - q);
+            const bool last = remaining <= dq * (1 + 1e-3);
+            const double h = direction * (last ? remaining : dq);
             Side<Real> next;
             if (!minimized(Side<Real>{protocol_.state(), protocol_.record()}, h, next))
                 return stop("minimization failed: " + toString(next.record.status));
             const bool changed = next.record.network != protocol_.record().network;
             if (s_.adaptive && !changed) {
                 const double error = predictionError(next, h);
-                if (error > s_.predictionTolerance && std::abs(h) > s_.minStep) {
+                // Never halved below what can still change the strain (validate(start, digits)).
+                const double floor = std::max(
+                    s_.minStep, 2 * halfSpacing(std::abs(q), std::numeric_limits<Real>::digits));
+                if (error > s_.predictionTolerance && std::abs(h) > floor) {
                     dq = std::abs(h) / 2; // a hidden change or too much curvature: retry
                     continue;
                 }
@@ -73,6 +110,7 @@ private:
                 if (s_.adaptive)
                     dq = s_.step;
             }
+            reached = last;
             protocol_.accept(next.state, next.record);
             result_.records.push_back(protocol_.record());
             result_.states.push_back(protocol_.state());
@@ -189,7 +227,7 @@ private:
 template <class Real>
 RunResult<Real> runStrain(QuasistaticProtocol<Real>& protocol, const RunSettings& settings,
                           const RunCallbacks<Real>& callbacks) {
-    settings.validate();
+    settings.validate(protocol.strain(), std::numeric_limits<Real>::digits);
     return Runner<Real>(protocol, settings, callbacks).run();
 }
 

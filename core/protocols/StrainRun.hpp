@@ -32,7 +32,12 @@ struct RunSettings {
     double predictionTolerance = 1e-2; ///< adaptive only, relative (see above)
     long maxSteps = 10000000;
     const std::atomic<bool>* cancel = nullptr;
+    /// BadInput unless every setting is in range.
     void validate() const;
+    /// Also checks the run from start in a precision of `digits` binary digits: every step must
+    /// change the strain: exceed half the spacing of the numbers at the largest |q| of the run.
+    /// (An adaptive run never halves its step below that either.)
+    void validate(double start, int digits) const;
 };
 
 template <class Real>

@@ -13,6 +13,7 @@
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <cfloat>
 #include <csignal>
 
 namespace {
@@ -21,8 +22,8 @@ using Run = ProcessRun;
 using faults::contents;
 using faults::temporaries;
 
-Run cli(const QStringList& args) {
-    return runProgram(QStringLiteral(JAMSCOPE_CLI), args);
+Run cli(const QStringList& args, const std::function<void(QProcess&)>& setup = {}) {
+    return runProgram(QStringLiteral(JAMSCOPE_CLI), args, setup);
 }
 
 QJsonArray events(const QString& path) {
@@ -36,6 +37,15 @@ QJsonArray events(const QString& path) {
 bool computed(const Run& r) {
     return r.err.contains(QRegularExpression("strain: (gamma|eta|phi) =")) ||
            r.err.contains("change at");
+}
+
+/// The CLI with JAMSCOPE_RESOURCES = root (its presets/ folder).
+std::function<void(QProcess&)> withResources(const QString& root) {
+    return [root](QProcess& p) {
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("JAMSCOPE_RESOURCES", root);
+        p.setProcessEnvironment(env);
+    };
 }
 
 void writeText(const QString& path, const QByteArray& text) {
@@ -294,6 +304,95 @@ private slots:
                  qPrintable(err));
         QVERIFY(contents(t) == oldT && contents(e) == oldE && contents(f) == oldF);
         QVERIFY(temporaries(dir.path()).isEmpty() && temporaries(sub).isEmpty());
+    }
+
+    // ---- steps and targets (item 17) ----------------------------------------------------------
+
+    // At gamma = 100, doubles are 1.4e-14 apart: a step of 1e-15 cannot change the strain (the
+    // old run repeated the same frame until memory ran out). In long double it can.
+    void aStepMustChangeTheStrain() {
+        const QString g100 = path("g100.xyz"), out = path("s100.h5");
+        QString text = QString::fromUtf8(contents(path("g.xyz")));
+        const QRegularExpression lattice("Lattice=\"(\\S+) 0 0 0 ");
+        const QRegularExpressionMatch m = lattice.match(text);
+        QVERIFY(m.hasMatch());
+        const double lx = m.captured(1).toDouble();
+        text.replace(lattice, "Lattice=\"\\1 0 0 " + QString::number(100 * lx, 'g', 21) + " ");
+        text.replace("gamma=0 ", "gamma=100 ");
+        writeText(g100, text.toUtf8());
+        Run r = cli({"strain", g100, "--precision", "double", "--to", "100.000000000001", "--step",
+                     "1e-15", "-o", out});
+        QCOMPARE(r.code, int(jamscope::BadUsage));
+        QVERIFY2(r.err.contains("the strain step 1e-15 cannot change the strain") &&
+                     r.err.contains("7.10543e-15"),
+                 qPrintable(r.err));
+        QVERIFY(!computed(r) && !QFile::exists(out));
+        r = cli({"strain", g100, "--precision", "long", "--to", "100.0000000000001", "--step",
+                 "1e-15", "-o", out});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const auto t = jamscope::readTrajectory<long double>(out.toStdString());
+        QVERIFY(t.frames.size() > 2);
+        // The end, to the rounding of the (double) strain coordinate: 2 ulps at 100.
+        QVERIFY(std::abs(t.observables.back().strain - 100.0000000000001) <= 3e-14);
+        for (std::size_t k = 1; k < t.frames.size(); ++k)
+            QVERIFY(t.frames[k].box.gamma > t.frames[k - 1].box.gamma);
+    }
+
+    // The run ends exactly at --to, not a step before (9.9e-14 in the old run).
+    void theRunEndsAtTheTarget_data() {
+        QTest::addColumn<QString>("precision");
+        QTest::addColumn<QString>("to");
+        QTest::newRow("long, 1e-13") << "long"
+                                     << "1e-13";
+        QTest::newRow("double, 1e-13") << "double"
+                                       << "1e-13";
+        QTest::newRow("long, -2e-13") << "long"
+                                      << "-2e-13";
+    }
+    void theRunEndsAtTheTarget() {
+        QFETCH(QString, precision);
+        QFETCH(QString, to);
+        const QString out = path("end.h5");
+        const Run r = cli({"strain", path("g.h5"), "--precision", precision, "--to", to, "--step",
+                           "1e-15", "-o", out});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.out.contains("gamma 0 -> " + to + ","), qPrintable(r.out));
+        const auto t = jamscope::readTrajectory<long double>(out.toStdString());
+        const double target = to.toDouble();
+        QCOMPARE(long(t.frames.size()), std::lround(std::abs(target) / 1e-15) + 1);
+        QVERIFY(std::abs(t.observables.back().strain - target) <=
+                2 * DBL_EPSILON * std::abs(target));
+    }
+
+    // A preset's to, step and pressure get the checks of the options that override them.
+    void presetValuesAreChecked_data() {
+        QTest::addColumn<QByteArray>("lines");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("step 1e-300") << QByteArray("to = 0.001\nstep = 1e-300\n")
+                                     << "--step must be a number in [1e-15, 1], got '1e-300'";
+        QTest::newRow("step 1e-320") << QByteArray("to = 0.001\nstep = 1e-320\n")
+                                     << "--step must be a number in [1e-15, 1], got '9.99989e-321'";
+        QTest::newRow("to -9.2e18") << QByteArray("to = -9.2e18\nstep = 1e-4\n")
+                                    << "--to must be a number in [-1e+06, 1e+06], got '-9.2e+18'";
+        QTest::newRow("step 1e-15 to 0.3")
+            << QByteArray("to = 0.3\nstep = 1e-15\n")
+            << "in steps of 1e-15 would take 3e+14 steps, more than the limit of 1e+07";
+        QTest::newRow("pressure 2") << QByteArray("ensemble = pressure\npressure = 2\nto = 0.001\n")
+                                    << "--pressure must be a number in (0, 1), got '2'";
+    }
+    void presetValuesAreChecked() {
+        QFETCH(QByteArray, lines);
+        QFETCH(QString, message);
+        const QString root = path("bad-presets");
+        QDir(dir.path()).mkpath("bad-presets/presets");
+        QFile::copy(path("g.h5"), root + "/presets/g.h5");
+        writeText(root + "/presets/odd.preset",
+                  "title = odd\nfigure = none\npacking = g.h5\nprotocol = shear\n" + lines);
+        const QString out = path("odd.h5");
+        const Run r = cli({"strain", "--preset", "odd", "-o", out}, withResources(root));
+        QCOMPARE(r.code, int(jamscope::BadUsage));
+        QVERIFY2(r.err.contains(message), qPrintable(r.err));
+        QVERIFY(!computed(r) && !QFile::exists(out));
     }
 
     // ---- usage and messages (item 14) ---------------------------------------------------------
