@@ -46,7 +46,8 @@ The outputs are checked before the run (file names, not folders; folders that ta
 naming IN or another output) and written all or nothing, when the run ends. Ctrl-C or SIGTERM
 stops the run and writes every step computed so far (exit code 130).
 
-Presets are the paper's example systems (resources/presets).
+Presets are the paper's example systems (resources/presets). --list-presets lists each valid one;
+an invalid preset file is reported on stderr with its error, and the exit code is then 2.
 )";
 
 const Range pressureRange = Range::open(0, 1);
@@ -216,6 +217,23 @@ int strain(Arguments& a, const std::string& in, const std::string& out,
     return Ok;
 }
 
+/// Lists every valid preset; an invalid one is reported with its error and makes the exit code 2.
+int listPresets() {
+    int code = Ok;
+    for (const auto& name : presetNames()) {
+        try {
+            const Preset p = loadPreset(name);
+            std::cout << name << std::string(name.size() < 16 ? 16 - name.size() : 1, ' ')
+                      << p.title << " [figure " << p.figure << "]\n    " << p.description << '\n';
+        } catch (const BadInput& e) {
+            std::cerr << "jamscope-cli strain: skipped the invalid preset '" << name
+                      << "': " << e.what() << '\n';
+            code = BadUsage;
+        }
+    }
+    return code;
+}
+
 } // namespace
 
 int strainCommand(const std::vector<std::string>& args) {
@@ -224,14 +242,8 @@ int strainCommand(const std::vector<std::string>& args) {
         std::cout << help;
         return Ok;
     }
-    if (a.flag("list-presets")) {
-        for (const auto& name : presetNames()) {
-            const Preset p = loadPreset(name);
-            std::cout << name << std::string(name.size() < 16 ? 16 - name.size() : 1, ' ')
-                      << p.title << " [figure " << p.figure << "]\n    " << p.description << '\n';
-        }
-        return Ok;
-    }
+    if (a.flag("list-presets"))
+        return listPresets();
     const auto out = a.text("o");
     const auto precisionName = a.text("precision");
     std::optional<Preset> preset;

@@ -4,6 +4,8 @@ add_dependencies(test_cli jamscope-cli)
 jamscope_add_test(test_strain_cli test_strain_cli.cpp CliFaults.hpp)
 # forkpty (CliFaults.hpp) is in libutil before glibc 2.34.
 target_link_libraries(test_strain_cli PRIVATE jamscope_exit_codes util)
+target_compile_definitions(test_strain_cli PRIVATE
+  JAMSCOPE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
 add_dependencies(test_strain_cli jamscope-cli)
 jamscope_add_test(test_worker test_worker.cpp)
 target_link_libraries(test_worker PRIVATE jamscope_engine_thread)

@@ -433,6 +433,22 @@ private slots:
                  qPrintable(log.err));
     }
 
+    // One invalid preset file: the others are still listed; it is named with its line and error.
+    void listPresetsReportsAnInvalidOne() {
+        const QString root = path("listed");
+        QDir(dir.path()).mkpath("listed/presets");
+        const QString shipped = QStringLiteral(JAMSCOPE_RESOURCE_DIR "/presets");
+        for (const QString& name : QDir(shipped).entryList(QDir::Files))
+            QVERIFY(QFile::copy(shipped + "/" + name, root + "/presets/" + name));
+        writeText(root + "/presets/aaa-broken.preset", "title = broken\nno equals sign here\n");
+        const Run r = cli({"strain", "--list-presets"}, withResources(root));
+        QCOMPARE(r.code, int(jamscope::BadUsage));
+        for (const char* name : {"jump", "point", "crystal", "hertzian", "gamma-pressure"})
+            QVERIFY2(r.out.contains(name), name);
+        QVERIFY2(r.err.contains("aaa-broken.preset:2: expected key = value"), qPrintable(r.err));
+        QVERIFY(!r.out.contains("aaa-broken"));
+    }
+
     // ---- faults (issue 11, standing checks; items 13 and 19) ----------------------------------
 
     // Ctrl-C and SIGTERM alike: the run stops and writes every step so far, leaving no temporary.
