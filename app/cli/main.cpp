@@ -66,6 +66,9 @@ const std::atomic<bool>* Interrupt::flag() {
 int main(int argc, char** argv) {
     using namespace jamscope;
     using namespace jamscope::cli;
+    // Over a file-size limit (ulimit -f) a write fails with EFBIG, reported like a full disk,
+    // instead of the default SIGXFSZ killing the process in the middle of it.
+    std::signal(SIGXFSZ, SIG_IGN);
     if (argc < 2) {
         std::cerr << usage;
         return BadUsage;

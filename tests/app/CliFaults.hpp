@@ -1,6 +1,7 @@
 #pragma once
-// Faults and conditions for the end-to-end tests of jamscope-cli (issue 11, standing checks): a
-// terminal for stderr, and the hidden temporaries a write may leave.
+// Faults for the end-to-end tests of jamscope-cli (issue 11, standing checks): a full disk, a
+// read-only folder (also when the tests run as root), a terminal for stderr, and the hidden
+// temporaries a write may leave.
 #include "../core/DeadProcess.hpp"
 #include <QByteArray>
 #include <QDir>
@@ -10,13 +11,40 @@
 #include <QStringList>
 #include <cerrno>
 #include <functional>
+#include <grp.h>
 #include <pty.h>
 #include <string>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
 
 namespace faults {
+
+/// The child may write at most `bytes` to any file (RLIMIT_FSIZE): the write that would pass the
+/// limit fails as on a full disk. Deterministic, and allowed to any user (a small tmpfs needs the
+/// right to mount).
+inline std::function<void(QProcess&)> fileSizeLimit(rlim_t bytes) {
+    return [bytes](QProcess& p) {
+        p.setChildProcessModifier([bytes] {
+            const rlimit limit{bytes, bytes};
+            if (::setrlimit(RLIMIT_FSIZE, &limit) != 0)
+                ::_exit(127);
+        });
+    };
+}
+
+/// The child runs as the unprivileged user nobody when the tests run as root, so that a folder
+/// without write permission is one for it (root writes anywhere).
+inline std::function<void(QProcess&)> unprivileged() {
+    return [](QProcess& p) {
+        p.setChildProcessModifier([] {
+            if (::geteuid() == 0 &&
+                (::setgroups(0, nullptr) != 0 || ::setgid(65534) != 0 || ::setuid(65534) != 0))
+                ::_exit(127);
+        });
+    };
+}
 
 /// The hidden temporaries and staging folders (".NAME.tmp-...") in folder.
 inline QStringList temporaries(const QString& folder) {

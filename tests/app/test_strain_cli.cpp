@@ -500,6 +500,41 @@ private slots:
         QVERIFY(QFile::remove(other) && QFile::remove(running));
         QCOMPARE(jamscope::readTrajectory<double>(out.toStdString()).frames.size(), std::size_t(3));
     }
+
+    void readOnlyFolder() {
+        QFile::setPermissions(dir.path(), QFile::permissions(dir.path()) | QFile::ReadOther |
+                                              QFile::ExeOther | QFile::ReadGroup | QFile::ExeGroup);
+        QDir(dir.path()).mkpath("read-only");
+        const QString ro = path("read-only");
+        QVERIFY(QFile::setPermissions(ro, QFile::ReadOwner | QFile::ExeOwner | QFile::ReadOther |
+                                              QFile::ExeOther));
+        const Run r = cli({"strain", path("g.h5"), "--to", "0.001", "-o", ro + "/t.h5"},
+                          faults::unprivileged());
+        QCOMPARE(r.code, int(jamscope::Failure));
+        QVERIFY2(r.err.contains("the folder '" + ro + "' is not writable (Permission denied)"),
+                 qPrintable(r.err));
+        QVERIFY(!computed(r));
+        QVERIFY(
+            QDir(ro).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot).isEmpty());
+    }
+
+    // A full disk (a 64 KiB limit on each file; the trajectory needs about 90 KiB): the write
+    // fails, the message says so, and the old outputs stay as they were.
+    void fullDisk() {
+        const QString t = path("full.h5"), e = path("full.json"), f = path("full.xyz");
+        const QStringList args{"strain", path("g.h5"), "--to", "1e-4",    "-o",
+                               t,        "--events",   e,      "--final", f};
+        QCOMPARE(cli(args).code, 0);
+        const QByteArray oldT = contents(t), oldE = contents(e), oldF = contents(f);
+        QVERIFY(oldT.size() > 65536 && oldF.size() < 65536);
+        QFile::remove(t);
+        const Run r = cli(args, faults::fileSizeLimit(65536));
+        QCOMPARE(r.code, int(jamscope::Failure));
+        QVERIFY2(r.err.contains("cannot write '" + t + "': File too large; nothing written"),
+                 qPrintable(r.err));
+        QVERIFY(!QFile::exists(t) && contents(e) == oldE && contents(f) == oldF);
+        QVERIFY(temporaries(dir.path()).isEmpty());
+    }
 };
 
 QTEST_GUILESS_MAIN(TestStrainCli)
