@@ -4,13 +4,24 @@ add_library(jamscope_core STATIC
   generation/HexagonalCrystal.cpp
   generation/JammingGenerator.cpp
   io/AtomicFile.cpp
+  io/CsvFile.cpp
   io/EventsFile.cpp
   io/ExtendedXyzFile.cpp
+  io/ExtendedXyzTrajectory.cpp
+  io/FileFormat.cpp
   io/FrameImage.cpp
   io/H5mdFile.cpp
+  io/LammpsAtoms.cpp
+  io/LammpsDataFile.cpp
+  io/LammpsDumpFile.cpp
+  io/ObservableFields.cpp
   io/PackingFile.cpp
+  io/PvdFile.cpp
   io/ScratchFile.cpp
+  io/TextFile.cpp
+  io/TrajectoryEvents.cpp
   io/TrajectoryFile.cpp
+  io/VtpFile.cpp
   minimization/FireMinimizer.cpp
   minimization/LinearResponse.cpp
   minimization/Minimizer.cpp
@@ -30,6 +41,7 @@ add_library(jamscope_core STATIC
   session/Frame.cpp
   session/FrameHistory.cpp
   session/Session.cpp
+  session/StoredFrame.cpp
 )
 target_include_directories(jamscope_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_source_files_properties(protocols/Preset.cpp PROPERTIES

@@ -207,13 +207,26 @@ void OutputBatch::stage(const std::string& path) {
         throw BadInput("an output file name is empty");
     if (namesFolder(path))
         throw BadInput("'" + path + "' is a folder; give a file name");
+    reserve(path, false);
+}
+
+void OutputBatch::stageFolder(const std::string& path) {
+    std::error_code ec;
+    if (path.empty() || fs::path(path).filename().empty())
+        throw BadInput("an output folder name is empty");
+    if (fs::exists(path, ec) && !fs::is_directory(path, ec))
+        throw BadInput("'" + path + "' is a file; the output folder cannot replace it");
+    reserve(path, true);
+}
+
+void OutputBatch::reserve(const std::string& path, bool isFolder) {
     removeStaleTemporaries(path);
     const fs::path dir = folderOf(path);
     for (int attempt = 0; attempt < 100; ++attempt) {
         const fs::path folder = dir / temporaryName(path);
         if (::mkdir(folder.c_str(), 0700) == 0) {
             staged_.push_back(
-                {path, folder.string(), (folder / fs::path(path).filename()).string()});
+                {path, folder.string(), (folder / fs::path(path).filename()).string(), isFolder});
             return;
         }
         if (errno != EEXIST)
@@ -242,10 +255,22 @@ void OutputBatch::write(const std::string& path,
 void OutputBatch::commit() {
     while (!staged_.empty()) {
         const Staged& s = staged_.front();
-        if (std::rename(s.file.c_str(), s.target.c_str()) != 0)
-            fail(s.target, reason(errno));
-        syncDirectory(s.target);
         std::error_code ec;
+        if (s.isFolder && fs::is_directory(s.target, ec)) {
+            // A folder cannot be renamed over a full one: the old one moves into the staging
+            // folder first (and is removed with it), and comes back if the new one cannot move.
+            const std::string old = (fs::path(s.folder) / ".replaced").string();
+            if (std::rename(s.target.c_str(), old.c_str()) != 0)
+                fail(s.target, reason(errno));
+            if (std::rename(s.file.c_str(), s.target.c_str()) != 0) {
+                const int err = errno;
+                std::rename(old.c_str(), s.target.c_str());
+                fail(s.target, reason(err));
+            }
+        } else if (std::rename(s.file.c_str(), s.target.c_str()) != 0) {
+            fail(s.target, reason(errno));
+        }
+        syncDirectory(s.target);
         fs::remove_all(s.folder, ec);
         staged_.erase(staged_.begin());
     }

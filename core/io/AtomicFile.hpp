@@ -48,6 +48,10 @@ public:
     /// Reserves path: IoError naming it if its folder is missing or cannot take a new file,
     /// BadInput if path is itself a folder.
     void stage(const std::string& path);
+    /// Reserves path for a folder that the writer creates and fills (the frames of a series). An
+    /// existing folder at path is replaced by commit(), its old content removed: the caller
+    /// checks first that it may be. BadInput if path is an existing file.
+    void stageFolder(const std::string& path);
 
     /// Calls writer with where to write the staged file path: a path with the same file name (so
     /// the same extension) inside its staging folder. An IoError of the writer is reported under
@@ -63,7 +67,9 @@ public:
 private:
     struct Staged {
         std::string target, folder, file;
+        bool isFolder = false;
     };
+    void reserve(const std::string& path, bool isFolder);
     std::vector<Staged> staged_;
 };
 

@@ -1,10 +1,15 @@
 #include "io/ExtendedXyzFile.hpp"
 #include "Error.hpp"
 #include "io/AtomicFile.hpp"
+#include "io/DeclaredPrecision.hpp"
+#include "io/FileFormat.hpp"
+#include "io/TextFile.hpp"
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -19,63 +24,13 @@ namespace jamscope {
 
 namespace {
 
-// ---- numbers ---------------------------------------------------------------------------------
-
-/// Significant digits that make every value of Real round-trip through decimal exactly
-/// (max_digits10: 17 for IEEE double, 21 for the x87 64-bit mantissa).
-template <class Real>
-constexpr int kDigits = std::numeric_limits<Real>::max_digits10;
-
-/// std::to_chars is specified as printf("%.*g") in the "C" locale: the same text as %.17g, but
-/// immune to the process locale (Qt sets LC_ALL from the environment, and a German locale would
-/// write "0,5").
-template <class Real>
-void appendNumber(std::string& out, Real x) {
-    char buf[64];
-    const auto r =
-        std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general, kDigits<Real>);
-    out.append(buf, r.ptr);
-}
-
-/// Parses the whole token as a number with std::from_chars (locale-independent, correctly
-/// rounded). Accepts a leading '+', which from_chars alone does not.
-template <class T>
-bool parseWhole(std::string_view s, T& out) {
-    if (s.size() > 1 && s[0] == '+' && s[1] != '-' && s[1] != '+')
-        s.remove_prefix(1);
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), out);
-    return r.ec == std::errc() && r.ptr == s.data() + s.size();
-}
-
-std::string lower(std::string s) {
-    for (char& c : s)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-
-/// text for an error message: at most 40 characters, non-printable bytes as '?', so a binary
-/// file given by mistake does not spill garbage into the terminal.
-std::string excerpt(std::string_view text) {
-    std::string out;
-    for (char c : text.substr(0, 40))
-        out += std::isprint(static_cast<unsigned char>(c)) ? c : '?';
-    return text.size() > 40 ? out + "..." : out;
-}
-
-std::vector<std::string_view> splitWhitespace(std::string_view s) {
-    std::vector<std::string_view> out;
-    std::size_t i = 0;
-    while (i < s.size()) {
-        while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i])))
-            ++i;
-        const std::size_t start = i;
-        while (i < s.size() && !std::isspace(static_cast<unsigned char>(s[i])))
-            ++i;
-        if (i > start)
-            out.push_back(s.substr(start, i - start));
-    }
-    return out;
-}
+// Numbers and words: io/TextFile.hpp, shared by every text format.
+using text::appendNumber;
+using text::excerpt;
+using text::kDigits;
+using text::lower;
+using text::parseWhole;
+using text::splitWhitespace;
 
 // ---- the file as lines -----------------------------------------------------------------------
 
@@ -105,16 +60,25 @@ public:
             start = end + 1;
         }
     }
+    /// Lines first, first + 1, ... (count of them at most) of whole, for one frame of a
+    /// multi-frame file: numbered from 1 here, reported with their numbers in the file. Refers to
+    /// whole's text, which must outlive it.
+    Text(const Text& whole, std::size_t first, std::size_t count)
+        : path_(whole.path_), offset_(whole.offset_ + first - 1),
+          lines_(whole.lines_.begin() + static_cast<std::ptrdiff_t>(first - 1),
+                 whole.lines_.begin() +
+                     static_cast<std::ptrdiff_t>(std::min(whole.count(), first - 1 + count))) {}
     std::size_t count() const { return lines_.size(); }
     /// Line number n (1-based).
     std::string_view line(std::size_t n) const { return lines_[n - 1]; }
     [[noreturn]] void fail(std::size_t lineNo, const std::string& why) const {
-        throw BadInput("'" + path_ + "' line " + std::to_string(lineNo) + ": " + why);
+        throw BadInput("'" + path_ + "' line " + std::to_string(lineNo + offset_) + ": " + why);
     }
     const std::string& path() const { return path_; }
 
 private:
     std::string path_;
+    std::size_t offset_ = 0; ///< of the first line, in the file
     std::string text_;
     std::vector<std::string_view> lines_;
 };
@@ -405,7 +369,7 @@ Packing<Real> parse(const Text& t, const Header& h) {
 // ---- writing ---------------------------------------------------------------------------------
 
 template <class Real>
-std::string format(const Packing<Real>& p) {
+std::string format(const Packing<Real>& p, const std::string& extraKeys = "") {
     std::string out;
     out.reserve(static_cast<std::size_t>(p.size()) * (4 * (kDigits<Real> + 8) + 8) + 512);
     out += std::to_string(p.size());
@@ -425,7 +389,8 @@ std::string format(const Packing<Real>& p) {
     out += " mean_diameter=";
     appendNumber(out, p.meanDiameter);
     out += " seed=" + std::to_string(p.seed);
-    out += " precision=" + toString(precisionOf<Real>()) + "\n";
+    out += " precision=" + toString(precisionOf<Real>());
+    out += extraKeys.empty() ? "\n" : " " + extraKeys + "\n";
     for (int i = 0; i < p.size(); ++i) {
         out += "X ";
         appendNumber(out, p.positions[2 * i]);
@@ -440,7 +405,74 @@ std::string format(const Packing<Real>& p) {
     return out;
 }
 
+// ---- multi-frame files -------------------------------------------------------------------
+
+/// The first line of every frame block (N, the comment line, N disk lines), each N checked
+/// against the lines left. Blank lines may end the file.
+std::vector<std::size_t> frameStarts(const Text& t) {
+    std::vector<std::size_t> starts;
+    std::size_t line = 1;
+    while (line <= t.count()) {
+        bool blankToEnd = true;
+        for (std::size_t k = line; k <= t.count() && blankToEnd; ++k)
+            blankToEnd = splitWhitespace(t.line(k)).empty();
+        if (blankToEnd && !starts.empty())
+            break;
+        const auto first = splitWhitespace(t.line(line));
+        long long n = 0;
+        if (first.size() != 1 || !parseWhole(first[0], n) || n <= 0)
+            t.fail(line,
+                   "a frame must start with the number of disks N, a positive integer; got '" +
+                       excerpt(t.line(line)) + "'");
+        const std::size_t left = t.count() - line + 1;
+        if (static_cast<unsigned long long>(n) > left || left - static_cast<std::size_t>(n) < 2)
+            t.fail(t.count() + 1, "unexpected end of file: the frame at line " +
+                                      std::to_string(line) + " has N = " + std::to_string(n) +
+                                      " but only " + std::to_string(left) + " lines follow");
+        starts.push_back(line);
+        line += static_cast<std::size_t>(n) + 2;
+    }
+    if (starts.empty())
+        t.fail(1, "missing the number of disks N");
+    return starts;
+}
+
+/// The packing of one frame block (the whole file for a single frame).
+template <class Real>
+Packing<Real> readBlock(const Text& t) {
+    const Header h = parseHeader(t);
+    return inDeclaredPrecision<Real>(declaredPrecision(t, h), t.path(),
+                                     [&](auto zero) { return parse<decltype(zero)>(t, h); });
+}
+
+template <class Real>
+Packing<Real> readFrame(const Text& whole, long frame) {
+    const std::vector<std::size_t> starts = frameStarts(whole);
+    const std::size_t k = frameIndex(whole.path(), frame, starts.size());
+    const std::size_t end = k + 1 < starts.size() ? starts[k + 1] : whole.count() + 1;
+    return readBlock<Real>(Text(whole, starts[k], end - starts[k]));
+}
+
 } // namespace
+
+template <class Real>
+std::string extendedXyzFrameText(const Packing<Real>& p, const std::string& extraKeys) {
+    try {
+        p.validate();
+    } catch (const BadInput& e) {
+        throw BadInput(std::string("not writing a frame: ") + e.what());
+    }
+    return format(p, extraKeys);
+}
+
+std::size_t extendedXyzFrameCount(const std::string& path) {
+    return frameStarts(Text(path)).size();
+}
+
+template <class Real>
+Packing<Real> readExtendedXyzFrame(const std::string& path, long frame) {
+    return readFrame<Real>(Text(path), frame);
+}
 
 template <class Real>
 void writeExtendedXyz(const std::string& path, const Packing<Real>& p) {
@@ -459,29 +491,17 @@ Precision extendedXyzPrecision(const std::string& path) {
 
 template <class Real>
 Packing<Real> readExtendedXyz(const std::string& path) {
-    const Text t(path);
-    const Header h = parseHeader(t);
-    const auto declared = declaredPrecision(t, h);
-    // A file that says which precision it was written in is parsed in that precision and then
-    // rounded or widened, exactly like H5MD; a file that does not is parsed straight into Real so
-    // no decimal digit it has is lost.
-    if (!declared || *declared == precisionOf<Real>())
-        return parse<Real>(t, h);
-    Packing<Real> p = *declared == Precision::Double
-                          ? convertPacking<Real>(parse<double>(t, h))
-                          : convertPacking<Real>(parse<long double>(t, h));
-    try {
-        p.validate();
-    } catch (const BadInput& e) {
-        throw BadInput("'" + path + "': after conversion to " + toString(precisionOf<Real>()) +
-                       ": " + e.what());
-    }
-    return p;
+    // Precision: io/DeclaredPrecision.hpp.
+    return readBlock<Real>(Text(path));
 }
 
 template void writeExtendedXyz(const std::string&, const Packing<double>&);
 template void writeExtendedXyz(const std::string&, const Packing<long double>&);
 template Packing<double> readExtendedXyz(const std::string&);
 template Packing<long double> readExtendedXyz(const std::string&);
+template std::string extendedXyzFrameText(const Packing<double>&, const std::string&);
+template std::string extendedXyzFrameText(const Packing<long double>&, const std::string&);
+template Packing<double> readExtendedXyzFrame(const std::string&, long);
+template Packing<long double> readExtendedXyzFrame(const std::string&, long);
 
 } // namespace jamscope

@@ -17,10 +17,12 @@
 // Files from other tools are accepted: properties in any order, a "diameter" instead of a
 // "radius" column, extra columns and keys (ignored). Without a delta column or an eta key the
 // file's diameters are kept: eta = 1, mean_diameter = mean sigma_i, delta_i = sigma_i / mean - 1.
-// alpha defaults to 2, mean_diameter to 1, seed to 0, precision to double. Only the first frame
-// is read.
-#include "packing/Packing.hpp"
+// alpha defaults to 2, mean_diameter to 1, seed to 0, precision to double. readExtendedXyz reads
+// the first frame; readExtendedXyzFrame any frame of a multi-frame file (frame blocks one after
+// the other, as io/ExtendedXyzTrajectory.hpp writes them).
 #include "Real.hpp"
+#include "packing/Packing.hpp"
+#include <cstddef>
 #include <string>
 
 namespace jamscope {
@@ -35,5 +37,19 @@ Precision extendedXyzPrecision(const std::string& path);
 /// Reads and validates a packing. Throws BadInput naming the file, the line and the problem.
 template <class Real>
 Packing<Real> readExtendedXyz(const std::string& path);
+
+/// The number of frames of a (multi-frame) file. BadInput naming the line if a frame's N does
+/// not fit in the lines that follow it.
+std::size_t extendedXyzFrameCount(const std::string& path);
+
+/// Frame `frame` of a (multi-frame) file, negative counting from the end (-1 is the last). BadInput
+/// giving the valid range if there is no such frame, or naming the line and the problem.
+template <class Real>
+Packing<Real> readExtendedXyzFrame(const std::string& path, long frame);
+
+/// One frame block as writeExtendedXyz writes it, with extraKeys (key=value pairs) at the end of
+/// its comment line. BadInput if p is not valid.
+template <class Real>
+std::string extendedXyzFrameText(const Packing<Real>& p, const std::string& extraKeys);
 
 } // namespace jamscope

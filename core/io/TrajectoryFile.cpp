@@ -1,7 +1,9 @@
 #include "io/TrajectoryFile.hpp"
 #include "Error.hpp"
 #include "io/AtomicFile.hpp"
+#include "io/FileFormat.hpp"
 #include "io/H5mdCommon.hpp"
+#include "io/TrajectoryEvents.hpp"
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -106,6 +108,28 @@ void checkRun(const std::string& path, const ProtocolSpec& spec, const RunResult
             refuse(state + " differs from state 0 in delta, alpha, the mean diameter or the seed, "
                            "which a trajectory stores once");
     }
+    for (std::size_t k = 0; k < run.events.size(); ++k) {
+        const ContactChange& e = run.events[k];
+        if (e.stepIndex < 1)
+            refuse("event " + std::to_string(k) + " happened in step " +
+                   std::to_string(e.stepIndex) + ", before the first step of the run");
+        for (const auto* list : {&e.added, &e.removed})
+            for (const PairImage& q : *list)
+                if (q.i < 0 || q.j < 0 || q.i >= first.size() || q.j >= first.size())
+                    refuse("event " + std::to_string(k) + " names a disk outside 0 to " +
+                           std::to_string(first.size() - 1));
+    }
+}
+
+/// The run's events that belong to a step it holds: an interrupted run may have found an event
+/// in the step it did not finish, which reached no frame.
+template <class Real>
+std::vector<ContactChange> eventsOfFrames(const RunResult<Real>& run) {
+    std::vector<ContactChange> out;
+    for (const ContactChange& e : run.events)
+        if (static_cast<std::size_t>(e.stepIndex) < run.states.size())
+            out.push_back(e);
+    return out;
 }
 
 /// A chunked dataset filled with data (already in the memory layout of type), extensible in its
@@ -247,6 +271,7 @@ std::string fileImage(const std::string& label, const ProtocolSpec& spec,
         const Group network = createElement(f, obs, "network");
         writeSeries(network, "value", fixedStringType(width), {F}, buffer.data());
     }
+    h5md::writeEvents(f, eventsOfFrames(run));
     {
         const Group par = createGroup(f, kParameters);
         writeStringAttribute(par, "protocol", toString(spec.protocol));
@@ -588,6 +613,10 @@ Trajectory<Real> readContents(const Source& s) {
         }
         t.frames.push_back(std::move(p));
     }
+    if (auto events = h5md::readEvents(s, frames, n)) {
+        t.events = std::move(*events);
+        t.hasEvents = true;
+    }
     return t;
 }
 
@@ -618,6 +647,8 @@ Trajectory<To> convertTrajectory(const Trajectory<From>& t) {
         q.network = r.network;
         out.observables.push_back(std::move(q));
     }
+    out.events = t.events;
+    out.hasEvents = t.hasEvents;
     return out;
 }
 
@@ -670,10 +701,24 @@ Trajectory<Real> readTrajectory(const std::string& path) {
     });
 }
 
+bool isTrajectoryFile(const std::string& path) {
+    return h5md::reading(path, [](const Source& s) {
+        return hdf5::exists(s.file, kClock) && hdf5::objectType(s.file, kClock) == H5O_TYPE_GROUP;
+    });
+}
+
+template <class Real>
+Packing<Real> readTrajectoryFrame(const std::string& path, long frame) {
+    Trajectory<Real> t = readTrajectory<Real>(path);
+    return std::move(t.frames[frameIndex(path, frame, t.frames.size())]);
+}
+
 template void writeTrajectory(const std::string&, const ProtocolSpec&, const RunResult<double>&);
 template void writeTrajectory(const std::string&, const ProtocolSpec&,
                               const RunResult<long double>&);
 template Trajectory<double> readTrajectory(const std::string&);
 template Trajectory<long double> readTrajectory(const std::string&);
+template Packing<double> readTrajectoryFrame(const std::string&, long);
+template Packing<long double> readTrajectoryFrame(const std::string&, long);
 
 } // namespace jamscope

@@ -25,6 +25,10 @@
 //     pressure, phi, area, stress, modulus, modulus_affine, force_balance (the stopping measure),
 //     eta, gamma (Real); z (double); contacts, contacts_iso, rattlers (int); network (string, the
 //     16-digit identity of the contact network)
+//   /events                    the run's contact changes, one column per field (io/
+//                              TrajectoryEvents.hpp), those of the steps it holds (an interrupted
+//                              run's event in its unfinished step reached no frame); files
+//                              written before events were stored have none and read without
 //   /parameters                protocol = "shear" | "poly" | "compress", ensemble = "phi" |
 //                              "pressure", target_pressure (double), strain_name = "gamma" | "eta"
 //                              | "phi", alpha, mean_diameter (Real), seed (uint64), precision =
@@ -33,9 +37,9 @@
 // Every Real is stored with the native type of its precision (H5T_NATIVE_DOUBLE or
 // H5T_NATIVE_LDOUBLE), as in packing files, so everything round-trips bit for bit. A frame's box is
 // read from its edges (Lx, Ly) and observables/gamma (exact), its eta from observables/eta.
+#include "Real.hpp"
 #include "packing/Packing.hpp"
 #include "protocols/QuasistaticProtocol.hpp"
-#include "Real.hpp"
 #include "protocols/StrainRun.hpp"
 #include <string>
 #include <vector>
@@ -52,12 +56,18 @@ struct Trajectory {
     /// pressure, phi, area, stress, modulus, modulusAffine, contacts, contactsIso, rattlers, z,
     /// gradient and network.
     std::vector<StateRecord<Real>> observables;
+    /// The contact changes of the run, in order; each one's stepIndex is the frame that the step
+    /// in which it happened reached (1 to F - 1).
+    std::vector<ContactChange> events;
+    /// Whether the file stores the events (files written before they were stored do not: their
+    /// events are unknown, not absent).
+    bool hasEvents = false;
 };
 
-/// Writes the run's states and records atomically (io/AtomicFile.hpp). Throws BadInput if the run
-/// cannot be a trajectory (no states, records and states of different counts, frames of different
-/// N, delta, alpha, mean diameter or seed, or an invalid packing) and IoError if the file cannot be
-/// written.
+/// Writes the run's states, records and events atomically (io/AtomicFile.hpp). Throws BadInput if
+/// the run cannot be a trajectory (no states, records and states of different counts, frames of
+/// different N, delta, alpha, mean diameter or seed, an invalid packing, or an event before the
+/// first step or naming a disk the run does not have) and IoError if the file cannot be written.
 template <class Real>
 void writeTrajectory(const std::string& path, const ProtocolSpec& spec, const RunResult<Real>& run);
 
@@ -69,5 +79,14 @@ Precision trajectoryPrecision(const std::string& path);
 /// reported as such).
 template <class Real>
 Trajectory<Real> readTrajectory(const std::string& path);
+
+/// Whether the H5MD file at path is a trajectory (its positions are time-dependent) rather than a
+/// packing. BadInput if it is not a readable HDF5 file.
+bool isTrajectoryFile(const std::string& path);
+
+/// Frame `frame` of the trajectory (negative counts from the end: -1 is the last), validated as
+/// readTrajectory does. BadInput naming the valid range if there is no such frame.
+template <class Real>
+Packing<Real> readTrajectoryFrame(const std::string& path, long frame);
 
 } // namespace jamscope

@@ -66,6 +66,13 @@ public:
     void saveTrajectory(const std::string& path) const override {
         RunResult<Real> run;
         for (const Entry& e : history_) {
+            // The events of the step that reached this state, renumbered to its frame (each
+            // advance numbers its own steps; the first state's step left the history).
+            if (!run.states.empty())
+                for (ContactChange c : e.events) {
+                    c.stepIndex = static_cast<int>(run.states.size());
+                    run.events.push_back(std::move(c));
+                }
             run.states.push_back(e.state);
             run.records.push_back(e.record);
         }

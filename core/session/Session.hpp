@@ -2,8 +2,8 @@
 // An interactive session on one packing: the state a user steps forward and back through. It owns
 // the quasistatic protocol in the chosen precision, the history of accepted states (bounded), and
 // turns each state into a Frame. No Qt: the app's worker thread drives it, tests call it directly.
-#include "session/Frame.hpp"
 #include "protocols/StrainRun.hpp"
+#include "session/Frame.hpp"
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -48,7 +48,8 @@ public:
     virtual void reset() = 0;
     /// The current state, in extended precision (for saving, or for a change of precision).
     virtual Packing<long double> state() const = 0;
-    /// Writes the states in memory (up to the current one) as an H5MD trajectory, atomically.
+    /// Writes the states in memory (up to the current one) and the events found on the way to
+    /// them as an H5MD trajectory, atomically.
     virtual void saveTrajectory(const std::string& path) const = 0;
 };
 
