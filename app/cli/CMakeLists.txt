@@ -3,6 +3,7 @@ add_executable(jamscope-cli
   Arguments.cpp
   ConvertCommand.cpp
   GenerateCommand.cpp
+  InputOptions.cpp
   MeasureCommand.cpp
   MinimizeCommand.cpp
   OutputFiles.cpp

@@ -28,7 +28,8 @@ Ly/Lx = (ny/nx) sqrt(3)/2, eta = 0 and delta_i drawn from the seed so that eta c
 
 Defaults: --n 64 --eta 0.2 --alpha 2 --seed 1 --pressure 1e-4 --tol 1e-14 --precision long
 (long double is needed for 1e-14 beyond N ~ 16; DESIGN.md section 2).
-FILE: .h5 (H5MD) or .xyz (extended XYZ).
+FILE: .h5 (H5MD), .xyz (extended XYZ), .data (LAMMPS data, with the contacts as bonds) or .vtp
+(VTK XML for ParaView).
 )";
 
 template <class Real>

@@ -1,8 +1,8 @@
 #pragma once
 // The `measure --json` object: the keys of DESIGN.md section 4 first, then extras.
-#include "observables/Measurement.hpp"
 #include "Real.hpp"
 #include "io/Json.hpp"
+#include "observables/Measurement.hpp"
 
 namespace jamscope::cli {
 

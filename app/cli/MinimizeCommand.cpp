@@ -1,6 +1,7 @@
 #include "Arguments.hpp"
 #include "Commands.hpp"
 #include "Error.hpp"
+#include "InputOptions.hpp"
 #include "OutputFiles.hpp"
 #include "io/Json.hpp"
 #include "io/PackingFile.hpp"
@@ -12,7 +13,8 @@ namespace jamscope::cli {
 namespace {
 
 const char* help = R"(Usage: jamscope-cli minimize IN -o OUT [--tol T] [--precision double|long]
-                             [--max-steps K] [--no-newton] [--json]
+                             [--max-steps K] [--no-newton] [--json] [--frame K]
+                             [--type-diameter T:D,...]
 
 Minimizes the energy of the configuration in IN at fixed box (FIRE, then a Newton polish with the
 exact sparse Hessian) until sum_i |f_i| < T (default 1e-14), and writes OUT. Reports the FIRE and
@@ -21,7 +23,8 @@ is still written, with the best state; the status says why).
 )";
 
 template <class Real>
-int minimizeFile(Arguments& a, const std::string& in, const std::string& out, bool json) {
+int minimizeFile(Arguments& a, const std::string& in, const PackingReadOptions& input,
+                 const std::string& out, bool json) {
     MinimizerSettings s;
     s.tolerance = a.real("tol", Range::openBelow(0, 1)).value_or(1e-14);
     s.maxFireSteps = a.integer("max-steps", 1, 1L << 40).value_or(s.maxFireSteps);
@@ -31,7 +34,7 @@ int minimizeFile(Arguments& a, const std::string& in, const std::string& out, bo
     OutputFiles outputs("minimize");
     outputs.input("the input IN", in);
     outputs.add("-o", out, OutputFiles::Kind::Packing);
-    Packing<Real> p = readPacking<Real>(in);
+    Packing<Real> p = readPacking<Real>(in, input);
     const MinimizationReport r = minimize(p, s);
     if (r.status == MinimizationStatus::Cancelled)
         throw jamscope::Cancelled("minimize: interrupted");
@@ -67,7 +70,7 @@ int minimizeFile(Arguments& a, const std::string& in, const std::string& out, bo
 int minimizeCommand(const std::vector<std::string>& args) {
     Arguments a("minimize", args, {"json", "no-newton", "help", "h"});
     if (a.flag("help") || a.flag("h")) {
-        std::cout << help;
+        std::cout << help << '\n' << inputOptionsHelp;
         return Ok;
     }
     const auto out = a.text("o");
@@ -76,11 +79,13 @@ int minimizeCommand(const std::vector<std::string>& args) {
     if (a.positional().size() != 1 || !out)
         throw UsageError("minimize: give one input file and -o OUT (see --help)");
     const std::string in = a.positional()[0];
+    const PackingReadOptions input = inputOptions(a, in);
     const Precision precision =
         precisionName ? parsePrecision(*precisionName) : packingFilePrecision(in);
     Interrupt::install();
-    return withPrecision(
-        precision, [&](auto zero) { return minimizeFile<decltype(zero)>(a, in, *out, json); });
+    return withPrecision(precision, [&](auto zero) {
+        return minimizeFile<decltype(zero)>(a, in, input, *out, json);
+    });
 }
 
 } // namespace jamscope::cli

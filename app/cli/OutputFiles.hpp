@@ -14,7 +14,11 @@ namespace jamscope::cli {
 
 class OutputFiles {
 public:
-    enum class Kind { Packing, Trajectory, Events };
+    /// What an output holds, which fixes the extensions it may have (io/FileFormat.hpp):
+    /// Packing: .h5, .xyz, .data, .vtp (and their aliases); Trajectory: .h5 (H5MD);
+    /// Events: .json or .csv; Series (what a trajectory converts to): a Packing format, .pvd or
+    /// .csv.
+    enum class Kind { Packing, Trajectory, Events, Series };
 
     explicit OutputFiles(std::string command) : command_(std::move(command)) {}
 
@@ -23,6 +27,9 @@ public:
     /// Checks the output given by option (e.g. "-o", "--events") and reserves it. UsageError for
     /// a bad name, IoError if its folder cannot take it.
     void add(const std::string& option, const std::string& path, Kind kind);
+    /// Reserves a folder that the command creates and fills (the frames of a .pvd series); an
+    /// earlier series' folder is replaced. UsageError if folder holds anything else.
+    void addFolder(const std::string& option, const std::string& folder);
     /// Writes the output path by writer(file): file is where it waits for commit().
     void write(const std::string& path,
                const std::function<void(const std::string& file)>& writer) {
@@ -35,7 +42,9 @@ private:
     struct Named {
         std::string label, path;
     };
+    void checkName(const std::string& option, const std::string& path) const;
     void checkKind(const std::string& option, const std::string& path, Kind kind) const;
+    void checkUnique(const std::string& option, const std::string& path) const;
 
     std::string command_;
     std::vector<Named> inputs_, outputs_;

@@ -1,8 +1,10 @@
 #include "Arguments.hpp"
 #include "Commands.hpp"
 #include "Error.hpp"
+#include "InputOptions.hpp"
 #include "OutputFiles.hpp"
 #include "Progress.hpp"
+#include "io/CsvFile.hpp"
 #include "io/EventsFile.hpp"
 #include "io/PackingFile.hpp"
 #include "io/TrajectoryFile.hpp"
@@ -22,8 +24,9 @@ const char* help =
     R"(Usage: jamscope-cli strain (IN | --preset NAME) [--protocol shear|poly|compress]
                            [--ensemble phi|pressure] [--pressure P] [--to Q]
                            [--step D | --adaptive] [--refine TOL] [--tol T]
-                           [--precision double|long] -o TRAJ.h5 [--events EVENTS.json]
-                           [--final FILE]
+                           [--precision double|long] -o TRAJ.h5
+                           [--events EVENTS.json|EVENTS.csv] [--final FILE] [--frame K]
+                           [--type-diameter T:D,...]
        jamscope-cli strain --list-presets
 
 Applies a quasistatic deformation to the packing in IN (the paper's Sec. II): each step is the
@@ -35,8 +38,9 @@ below the start (strain reversal), and the run ends exactly there. --step D take
 grows the step while the contact network is unchanged and the linear-response prediction holds,
 and cuts it at events. Every contact change is located by bisection to a bracket of TOL (default
 1e-9, at most 1e-7; down to 1e-12 or the precision floor) and classified as a point or jump change
-(see docs/events.md). Writes the trajectory (H5MD: positions and observables per step) and the
-events (JSON list); --final also writes the last state as a packing.
+(see docs/events.md). Writes the trajectory (H5MD: positions, observables per step and the events) and
+the events for other tools (a JSON list, or CSV by extension); --final also writes the last state
+as a packing. IN may be a trajectory: the run starts from its last state (or --frame K).
 
 Defaults: --protocol shear, --ensemble phi (a preset brings its own protocol, ensemble, pressure,
 --to and --step; options given override them). --to is required without a preset.
@@ -161,8 +165,8 @@ RunCallbacks<Real> reportTo(Progress& progress, const std::string& name, double 
 }
 
 template <class Real>
-int strain(Arguments& a, const std::string& in, const std::string& out,
-           const std::optional<Preset>& preset) {
+int strain(Arguments& a, const std::string& in, const PackingReadOptions& input,
+           const std::string& out, const std::optional<Preset>& preset) {
     StrainOptions o = parseOptions(a, preset);
     // Every output is checked and reserved before any work.
     OutputFiles outputs("strain");
@@ -173,7 +177,7 @@ int strain(Arguments& a, const std::string& in, const std::string& out,
     if (o.final)
         outputs.add("--final", *o.final, OutputFiles::Kind::Packing);
 
-    const Packing<Real> initial = readPacking<Real>(in);
+    const Packing<Real> initial = readPacking<Real>(in, input);
     if (o.spec.ensemble == Ensemble::FixedPressure) {
         o.spec.targetPressure = o.pressure ? *o.pressure : initialPressure(initial);
         if (!(o.spec.targetPressure > 0))
@@ -190,8 +194,12 @@ int strain(Arguments& a, const std::string& in, const std::string& out,
 
     outputs.write(out, [&](const std::string& file) { writeTrajectory(file, o.spec, result); });
     if (o.events)
-        outputs.write(*o.events,
-                      [&](const std::string& file) { writeEvents(file, result.events); });
+        outputs.write(*o.events, [&](const std::string& file) {
+            if (fileFormatOf(file) == FileFormat::Csv)
+                writeEventsCsv(file, o.spec.protocol, o.spec.ensemble, result.events);
+            else
+                writeEvents(file, result.events);
+        });
     if (o.final)
         outputs.write(*o.final,
                       [&](const std::string& file) { writePacking(file, protocol.state()); });
@@ -239,7 +247,7 @@ int listPresets() {
 int strainCommand(const std::vector<std::string>& args) {
     Arguments a("strain", args, {"adaptive", "list-presets", "help", "h"});
     if (a.flag("help") || a.flag("h")) {
-        std::cout << help;
+        std::cout << help << '\n' << inputOptionsHelp;
         return Ok;
     }
     if (a.flag("list-presets"))
@@ -254,11 +262,12 @@ int strainCommand(const std::vector<std::string>& args) {
                          "--help)");
     const std::string in = preset ? preset->packingPath : a.positional()[0];
     packingFormatOf(in);
+    const PackingReadOptions input = inputOptions(a, in);
     const Precision precision =
         precisionName ? parsePrecision(*precisionName) : packingFilePrecision(in);
     Interrupt::install();
-    return withPrecision(precision,
-                         [&](auto zero) { return strain<decltype(zero)>(a, in, *out, preset); });
+    return withPrecision(
+        precision, [&](auto zero) { return strain<decltype(zero)>(a, in, input, *out, preset); });
 }
 
 } // namespace jamscope::cli
