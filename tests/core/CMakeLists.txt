@@ -21,3 +21,6 @@ jamscope_add_test(test_session test_session.cpp)
 jamscope_add_test(test_json test_json.cpp)
 jamscope_add_test(test_atomic_file test_atomic_file.cpp)
 jamscope_add_test(test_run_limits test_run_limits.cpp ProtocolFixtures.hpp)
+jamscope_add_test(test_formats test_formats.cpp FileChecks.hpp ProtocolFixtures.hpp)
+# test_formats edits trajectory files with the HDF5 C API.
+target_include_directories(test_formats PRIVATE ${HDF5_INCLUDE_DIRS})
