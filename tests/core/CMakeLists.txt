@@ -24,3 +24,6 @@ jamscope_add_test(test_run_limits test_run_limits.cpp ProtocolFixtures.hpp)
 jamscope_add_test(test_formats test_formats.cpp FileChecks.hpp ProtocolFixtures.hpp)
 # test_formats edits trajectory files with the HDF5 C API.
 target_include_directories(test_formats PRIVATE ${HDF5_INCLUDE_DIRS})
+# test_vtk reads the .vtp exports back with VTK's own XML reader (core writes them without VTK).
+jamscope_add_test(test_vtk test_vtk.cpp FileChecks.hpp ProtocolFixtures.hpp)
+target_link_libraries(test_vtk PRIVATE VTK::IOXML VTK::CommonDataModel)
