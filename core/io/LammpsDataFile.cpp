@@ -8,6 +8,7 @@
 #include <cctype>
 #include <limits>
 #include <map>
+#include <set>
 
 namespace jamscope {
 
@@ -95,7 +96,8 @@ struct Header {
     Counts counts;
     lammps::Cell<Real> cell;
     Keys jamscope;
-    std::size_t body = 0; ///< the first line of the body
+    std::set<std::string> seen; ///< the keywords given
+    std::size_t body = 0;       ///< the first line of the body
 };
 
 /// One Jamscope key from a header comment (" jamscope key=value").
@@ -112,27 +114,53 @@ void readJamscopeKey(const Lines& t, std::size_t lineNo, std::string_view commen
         t.fail(lineNo, "the Jamscope key '" + text::excerpt(name) + "' is given twice");
 }
 
+struct HeaderLine {
+    std::string keyword;      ///< "atoms", "xlo xhi", ...; "" for a line of the body
+    std::size_t expected = 0; ///< the values the keyword takes
+    std::size_t given = 0;    ///< the words before it
+};
+
+/// The header keyword a line ends with (read_data's list), or none: the line starts the body.
+HeaderLine headerLine(const std::vector<std::string_view>& words) {
+    static const std::vector<std::pair<std::string, std::size_t>> keywords = {
+        {"extra bond per atom", 1},
+        {"extra angle per atom", 1},
+        {"extra dihedral per atom", 1},
+        {"extra improper per atom", 1},
+        {"extra special per atom", 1},
+        {"atom types", 1},
+        {"bond types", 1},
+        {"angle types", 1},
+        {"dihedral types", 1},
+        {"improper types", 1},
+        {"xlo xhi", 2},
+        {"ylo yhi", 2},
+        {"zlo zhi", 2},
+        {"xy xz yz", 3},
+        {"abc origin", 3},
+        {"atoms", 1},
+        {"bonds", 1},
+        {"angles", 1},
+        {"dihedrals", 1},
+        {"impropers", 1},
+        {"ellipsoids", 1},
+        {"lines", 1},
+        {"triangles", 1},
+        {"bodies", 1},
+        {"avec", 3},
+        {"bvec", 3},
+        {"cvec", 3}};
+    for (const auto& [keyword, values] : keywords) {
+        const auto kw = splitWhitespace(keyword);
+        if (words.size() > kw.size() &&
+            std::equal(kw.begin(), kw.end(), words.end() - static_cast<std::ptrdiff_t>(kw.size())))
+            return {keyword, values, words.size() - kw.size()};
+    }
+    return {};
+}
+
 template <class Real>
 Header<Real> parseHeader(const Lines& t) {
-    static const std::vector<std::string> countWords = {"atoms",
-                                                        "bonds",
-                                                        "angles",
-                                                        "dihedrals",
-                                                        "impropers",
-                                                        "ellipsoids",
-                                                        "lines",
-                                                        "triangles",
-                                                        "bodies",
-                                                        "atom types",
-                                                        "bond types",
-                                                        "angle types",
-                                                        "dihedral types",
-                                                        "improper types",
-                                                        "extra bond per atom",
-                                                        "extra angle per atom",
-                                                        "extra dihedral per atom",
-                                                        "extra improper per atom",
-                                                        "extra special per atom"};
     Header<Real> h;
     if (t.count() < 1)
         t.fail(1, "empty file (a LAMMPS data file starts with a title line)");
@@ -143,50 +171,40 @@ Header<Real> parseHeader(const Lines& t) {
         const auto words = splitWhitespace(content);
         if (words.empty())
             continue;
-        std::string tail; // the words after the leading numbers
-        std::size_t numbers = 0;
-        while (numbers < words.size() &&
-               (std::isdigit(static_cast<unsigned char>(words[numbers][0])) ||
-                words[numbers][0] == '-' || words[numbers][0] == '+' || words[numbers][0] == '.'))
-            ++numbers;
-        for (std::size_t k = numbers; k < words.size(); ++k)
-            tail += (k > numbers ? " " : "") + std::string(words[k]);
-        auto real = [&](std::size_t k, const std::string& what) {
-            return t.parse<Real>(n, words[k], what);
-        };
-        if (tail == "avec" || tail == "bvec" || tail == "cvec" || tail == "abc origin")
+        const HeaderLine l = headerLine(words);
+        const std::string& keyword = l.keyword;
+        if (keyword.empty())
+            break; // the first line that is not a header keyword starts the body
+        if (l.given != l.expected)
+            t.fail(n, "'" + keyword + "' needs " + std::to_string(l.expected) + " value" +
+                          (l.expected > 1 ? "s" : "") + " before it, got " +
+                          std::to_string(l.given));
+        auto real = [&](std::size_t k) { return t.parse<Real>(n, words[k], keyword); };
+        if (keyword == "avec" || keyword == "bvec" || keyword == "cvec" || keyword == "abc origin")
             t.fail(n, "general triclinic boxes (avec, bvec, cvec) are not supported; write the "
                       "box with xlo xhi, ylo yhi and xy xz yz (LAMMPS write_data does)");
-        if (std::find(countWords.begin(), countWords.end(), tail) != countWords.end()) {
-            if (numbers != 1)
-                t.fail(n, "'" + tail + "' needs one count before it");
-            const long long c = t.parse<long long>(n, words[0], "the number of " + tail);
-            if (c < 0)
-                t.fail(n, "the number of " + tail + " is negative");
-            if (!h.counts.emplace(tail, c).second)
-                t.fail(n, "'" + tail + "' is given twice");
-        } else if (tail == "xlo xhi" || tail == "ylo yhi" || tail == "zlo zhi") {
-            if (numbers != 2)
-                t.fail(n, "'" + tail + "' needs two numbers before it");
-            Real& lo = tail[0] == 'x' ? h.cell.xlo : tail[0] == 'y' ? h.cell.ylo : h.cell.zlo;
-            Real& hi = tail[0] == 'x' ? h.cell.xhi : tail[0] == 'y' ? h.cell.yhi : h.cell.zhi;
-            lo = real(0, tail);
-            hi = real(1, tail);
-            h.counts[tail] = 1;
-        } else if (tail == "xy xz yz") {
-            if (numbers != 3)
-                t.fail(n, "'xy xz yz' needs three numbers before it");
-            h.cell.xy = real(0, "xy");
-            h.cell.xz = real(1, "xz");
-            h.cell.yz = real(2, "yz");
+        if (keyword == "xlo xhi" || keyword == "ylo yhi" || keyword == "zlo zhi") {
+            Real& lo = keyword[0] == 'x' ? h.cell.xlo : keyword[0] == 'y' ? h.cell.ylo : h.cell.zlo;
+            Real& hi = keyword[0] == 'x' ? h.cell.xhi : keyword[0] == 'y' ? h.cell.yhi : h.cell.zhi;
+            lo = real(0);
+            hi = real(1);
+        } else if (keyword == "xy xz yz") {
+            h.cell.xy = real(0);
+            h.cell.xz = real(1);
+            h.cell.yz = real(2);
         } else {
-            break; // the first line that is not a header keyword starts the body
+            const long long c = t.parse<long long>(n, words[0], "the number of " + keyword);
+            if (c < 0)
+                t.fail(n, "the number of " + keyword + " is negative");
+            h.counts[keyword] = c;
         }
+        if (!h.seen.insert(keyword).second)
+            t.fail(n, "'" + keyword + "' is given twice");
     }
     for (const char* bound : {"xlo xhi", "ylo yhi"})
-        if (!h.counts.count(bound))
+        if (!h.seen.count(bound))
             t.fail(n, std::string("the header has no '") + bound + "' line (the box)");
-    if (!h.counts.count("zlo zhi")) { // LAMMPS's default, which straddles 0 as 2D needs
+    if (!h.seen.count("zlo zhi")) { // LAMMPS's default, which straddles 0 as 2D needs
         h.cell.zlo = Real(-0.5);
         h.cell.zhi = Real(0.5);
     }

@@ -27,3 +27,5 @@ target_include_directories(test_formats PRIVATE ${HDF5_INCLUDE_DIRS})
 # test_vtk reads the .vtp exports back with VTK's own XML reader (core writes them without VTK).
 jamscope_add_test(test_vtk test_vtk.cpp FileChecks.hpp ProtocolFixtures.hpp)
 target_link_libraries(test_vtk PRIVATE VTK::IOXML VTK::CommonDataModel)
+# test_lammps runs LAMMPS (the Debian package lammps, `lmp`) on the exported data file.
+jamscope_add_test(test_lammps test_lammps.cpp FileChecks.hpp ProtocolFixtures.hpp)
