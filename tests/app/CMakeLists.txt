@@ -1,5 +1,6 @@
-jamscope_add_test(test_cli test_cli.cpp)
-target_link_libraries(test_cli PRIVATE jamscope_exit_codes)
+jamscope_add_test(test_cli test_cli.cpp CliFaults.hpp)
+# forkpty (CliFaults.hpp) is in libutil before glibc 2.34.
+target_link_libraries(test_cli PRIVATE jamscope_exit_codes util)
 add_dependencies(test_cli jamscope-cli)
 jamscope_add_test(test_strain_cli test_strain_cli.cpp CliFaults.hpp)
 # forkpty (CliFaults.hpp) is in libutil before glibc 2.34.

@@ -1,7 +1,9 @@
 // jamscope-cli end to end: the interface other tools rely on (DESIGN.md section 4). Each bad input
 // gives a clear message on stderr, a non-zero exit code and no output file.
+#include "CliFaults.hpp"
 #include "ExitCodes.hpp"
 #include "ProcessRun.hpp"
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -13,8 +15,15 @@ namespace {
 
 using Run = ProcessRun;
 
-Run cli(const QStringList& args) {
-    return runProgram(QStringLiteral(JAMSCOPE_CLI), args);
+Run cli(const QStringList& args, const std::function<void(QProcess&)>& setup = {}) {
+    return runProgram(QStringLiteral(JAMSCOPE_CLI), args, setup);
+}
+
+QStringList lines(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return QString::fromUtf8(f.readAll()).split('\n', Qt::SkipEmptyParts);
 }
 
 QJsonObject json(const Run& r) {
@@ -323,6 +332,209 @@ private slots:
         QCOMPARE(QJsonDocument::fromJson(m.out.toUtf8(), &error).object().value("file").toString(),
                  min);
         QCOMPARE(error.error, QJsonParseError::NoError);
+    }
+
+    // ---- data files (issue 9) -------------------------------------------------------------------
+
+    // A packing through every format that holds one and back: the observables do not change.
+    void packingThroughEveryFormat() {
+        const QString xyz = path("fmt.xyz");
+        QCOMPARE(cli({"generate", "--crystal", "--nx", "4", "--ny", "4", "--phi", "0.92",
+                      "--precision", "double", "-o", xyz})
+                     .code,
+                 0);
+        const Run original = cli({"measure", xyz, "--json"});
+        for (const char* ext : {".data", ".lmp", ".h5", ".extxyz"}) {
+            const QString there = path(QString("fmt") + ext),
+                          back = path(QString("back") + ext + ".xyz");
+            Run r = cli({"convert", xyz, there});
+            QVERIFY2(r.code == 0, qPrintable(r.err));
+            r = cli({"convert", there, back});
+            QVERIFY2(r.code == 0, qPrintable(r.err));
+            QCOMPARE(cli({"measure", back, "--json"}).out, original.out);
+            QCOMPARE(cli({"measure", there, "--json"}).out, original.out);
+        }
+        const Run v = cli({"convert", xyz, path("fmt.vtp")});
+        QVERIFY2(v.code == 0, qPrintable(v.err));
+        QVERIFY(lines(path("fmt.vtp")).first().startsWith("<?xml"));
+    }
+
+    // A trajectory written by strain opens in measure and convert, any frame of it.
+    void trajectoryReopens() {
+        const QString traj = path("jump.h5"), events = path("jump-events.csv");
+        Run r = cli({"strain", "--preset", "jump", "-o", traj, "--events", events});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QCOMPARE(lines(events).size(), 2); // the header and the jump
+        QVERIFY(lines(events)[0].contains("delta_enthalpy_H"));
+        const QJsonObject last = json(cli({"measure", traj, "--json"}));
+        QCOMPARE(last.value("N").toInt(), 6);
+        QVERIFY(std::abs(last.value("eta").toDouble() - 0.4) < 1e-12);
+        QCOMPARE(cli({"measure", traj, "--json", "--frame", "-1"}).out,
+                 cli({"measure", traj, "--json"}).out);
+        const QJsonObject first = json(cli({"measure", traj, "--json", "--frame", "0"}));
+        QVERIFY(std::abs(first.value("eta").toDouble() - 0.38) < 1e-12);
+        r = cli({"measure", traj, "--frame", "21"});
+        QCOMPARE(r.code, int(jamscope::BadUsage));
+        QVERIFY2(r.err.contains("no frame 21: the file has 21 frames (0 to 20, or -21 to -1"),
+                 qPrintable(r.err));
+
+        // One frame to a packing; every frame to multi-frame XYZ, the same state at each index.
+        r = cli({"convert", traj, path("f3.h5"), "--frame", "3"});
+        QVERIFY2(r.code == 0 && r.out.contains("wrote frame 3 of"), qPrintable(r.err));
+        QCOMPARE(cli({"measure", path("f3.h5"), "--json"}).out,
+                 cli({"measure", traj, "--json", "--frame", "3"}).out);
+        r = cli({"convert", traj, path("jump.xyz")});
+        QVERIFY2(r.code == 0 && r.out.contains("the 21 frames"), qPrintable(r.err));
+        QCOMPARE(cli({"measure", path("jump.xyz"), "--json", "--frame", "3"}).out,
+                 cli({"measure", traj, "--json", "--frame", "3"}).out);
+        QCOMPARE(lines(path("jump.xyz")).size(), 21 * 8);
+
+        // A ParaView series, the observables and the events as CSV, the events as JSON.
+        r = cli({"convert", traj, path("jump.pvd")});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QCOMPARE(QDir(path("jump")).entryList({"jump_*.vtp"}, QDir::Files).size(), 21);
+        QCOMPARE(lines(path("jump.pvd")).filter("<DataSet timestep=").size(), 21);
+        r = cli({"convert", traj, path("obs.csv"), "--events", path("ev.json")});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QCOMPARE(lines(path("obs.csv")).size(), 22);
+        QVERIFY(lines(path("obs.csv"))[0].startsWith("step,eta,potential_energy_U,enthalpy_H,"));
+        QJsonParseError error{};
+        const QJsonArray list =
+            QJsonDocument::fromJson(faults::contents(path("ev.json")), &error).array();
+        QCOMPARE(error.error, QJsonParseError::NoError);
+        QCOMPARE(list.size(), 1);
+        QCOMPARE(list[0].toObject().value("type").toString(), QString("jump"));
+        r = cli({"convert", traj, "--events", path("ev2.csv")});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QCOMPARE(faults::contents(path("ev2.csv")), faults::contents(events));
+        // A second series replaces the first.
+        r = cli({"convert", traj, path("jump.pvd")});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(faults::temporaries(dir.path()).isEmpty());
+    }
+
+    // LAMMPS files made elsewhere: sizes by type when the file has none.
+    void lammpsDumpWithTypeSizes() {
+        writeText(path("two.dump"), "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX "
+                                    "BOUNDS xy xz yz pp pp pp\n0 3.5 0.5\n0 3 0\n-1 1 0\nITEM: "
+                                    "ATOMS id type x y z\n1 1 1 1 0\n2 2 2.2 2 0\n");
+        Run r = cli({"measure", path("two.dump"), "--json", "--type-diameter", "1:1.0,2:1.4"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QCOMPARE(json(r).value("gamma").toDouble(), 0.5 / 3);
+        QCOMPARE(json(r).value("Lx").toDouble(), 3.0);
+        r = cli({"measure", path("two.dump")});
+        QCOMPARE(r.code, int(jamscope::BadUsage));
+        QVERIFY2(r.err.contains("--type-diameter"), qPrintable(r.err));
+        r = cli({"measure", path("two.dump"), "--type-diameter", "1:1.0,2"});
+        QCOMPARE(r.code, int(jamscope::BadUsage));
+        QVERIFY2(r.err.contains("--type-diameter '2' is not TYPE:DIAMETER"), qPrintable(r.err));
+    }
+
+    // What convert cannot do is refused before anything is written, and says why.
+    void refusedConversions_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("message");
+        QTest::addColumn<QString>("output");
+        const QString xyz = path("fmt.xyz"), traj = path("jump.h5");
+        QTest::newRow("packing to csv")
+            << QStringList{xyz, path("no.csv")} << "CSV OUT is written from an H5MD trajectory"
+            << path("no.csv");
+        QTest::newRow("packing to pvd") << QStringList{xyz, path("no.pvd")}
+                                        << "ParaView collection OUT is written from an H5MD "
+                                           "trajectory"
+                                        << path("no.pvd");
+        QTest::newRow("events of a packing")
+            << QStringList{xyz, path("no.h5"), "--events", path("no.json")}
+            << "--events is written from an H5MD trajectory" << path("no.json");
+        QTest::newRow("to a dump") << QStringList{xyz, path("no.dump")}
+                                   << "not as LAMMPS dump (read only)" << path("no.dump");
+        QTest::newRow("from a vtp") << QStringList{path("fmt.vtp"), path("no.h5")}
+                                    << "writes for other tools but does not read" << path("no.h5");
+        QTest::newRow("frame of a series") << QStringList{traj, path("no.pvd"), "--frame", "2"}
+                                           << "--frame picks one state" << path("no.pvd");
+        QTest::newRow("type sizes of an xyz")
+            << QStringList{xyz, path("no.h5"), "--type-diameter", "1:1"}
+            << "--type-diameter is for LAMMPS files" << path("no.h5");
+        QTest::newRow("unknown extension") << QStringList{xyz, path("no.txt")}
+                                           << "unknown file extension '.txt'" << path("no.txt");
+        QTest::newRow("events to h5")
+            << QStringList{traj, "--events", path("no.h5")}
+            << "events are written as JSON (.json) or CSV (.csv)" << path("no.h5");
+        QTest::newRow("no OUT") << QStringList{traj} << "give IN and OUT" << path("no.h5");
+    }
+    void refusedConversions() {
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        QFETCH(QString, output);
+        const Run r = cli(QStringList{"convert"} + args);
+        QCOMPARE(r.code, int(jamscope::BadUsage));
+        QVERIFY2(r.err.contains(message), qPrintable(r.err));
+        QVERIFY(!QFile::exists(output));
+        QVERIFY(faults::temporaries(dir.path()).isEmpty());
+    }
+
+    // Every command's outputs: an extension that does not match what is written is refused.
+    void outputExtensionsMatch_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("message");
+        const QString xyz = path("fmt.xyz");
+        QTest::newRow("strain -o xyz")
+            << QStringList{"strain", xyz, "--to", "0.001", "-o", path("s.xyz")}
+            << "-o '" + path("s.xyz") + "': a trajectory is an H5MD file";
+        QTest::newRow("strain --events h5")
+            << QStringList{"strain", xyz,          "--to",     "0.001",
+                           "-o",     path("s.h5"), "--events", path("e.h5")}
+            << "--events '" + path("e.h5") + "': events are written as JSON (.json) or CSV";
+        QTest::newRow("strain --final pvd")
+            << QStringList{"strain", xyz,          "--to",    "0.001",
+                           "-o",     path("s.h5"), "--final", path("f.pvd")}
+            << "--final '" + path("f.pvd") + "': a packing is written as .h5";
+        QTest::newRow("generate -o dump")
+            << QStringList{"generate", "--crystal", "--phi", "0.9", "-o", path("g.dump")}
+            << "not as LAMMPS dump (read only)";
+        QTest::newRow("minimize -o csv")
+            << QStringList{"minimize", xyz, "-o", path("m.csv")} << "a packing is written as";
+    }
+    void outputExtensionsMatch() {
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        const Run r = cli(args);
+        QCOMPARE(r.code, int(jamscope::BadUsage));
+        QVERIFY2(r.err.contains(message), qPrintable(r.err));
+        for (const char* name : {"s.xyz", "s.h5", "e.h5", "f.pvd", "g.dump", "m.csv"})
+            QVERIFY2(!QFile::exists(path(name)), name);
+    }
+
+    // A series to a read-only folder or a full disk: a clear message, and nothing is left.
+    void seriesToAReadOnlyFolder() {
+        QFile::setPermissions(dir.path(), QFile::permissions(dir.path()) | QFile::ReadOther |
+                                              QFile::ExeOther | QFile::ReadGroup | QFile::ExeGroup);
+        QDir(dir.path()).mkpath("ro");
+        const QString ro = path("ro");
+        QVERIFY(QFile::setPermissions(ro, QFile::ReadOwner | QFile::ExeOwner | QFile::ReadOther |
+                                              QFile::ExeOther));
+        const Run r = cli({"convert", path("jump.h5"), ro + "/s.pvd"}, faults::unprivileged());
+        QCOMPARE(r.code, int(jamscope::Failure));
+        QVERIFY2(r.err.contains("the folder '" + ro + "' is not writable (Permission denied)"),
+                 qPrintable(r.err));
+        QVERIFY(
+            QDir(ro).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot).isEmpty());
+    }
+    void seriesToAFullDisk() {
+        // Each frame of the jump preset is about 9 KB: the first one already does not fit.
+        QDir(dir.path()).mkpath("full");
+        const QString full = path("full");
+        for (const QStringList& args :
+             {QStringList{"convert", path("jump.h5"), full + "/s.pvd"},
+              QStringList{"convert", path("jump.h5"), full + "/s.xyz"},
+              QStringList{"convert", path("fmt.xyz"), full + "/s.data"}}) {
+            const Run r = cli(args, faults::fileSizeLimit(1024));
+            QCOMPARE(r.code, int(jamscope::Failure));
+            QVERIFY2(r.err.contains("File too large; nothing written"), qPrintable(r.err));
+            QVERIFY(QDir(full)
+                        .entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot)
+                        .isEmpty());
+        }
     }
 
     void unwritableOutput() {
