@@ -17,7 +17,7 @@ Commands:
   generate   make a disordered jammed packing or a hexagonal crystal
   measure    print every observable of a packing (--json for one JSON object)
   minimize   minimize the energy of a packing at fixed box
-  convert    convert between H5MD (.h5) and extended XYZ (.xyz)
+  convert    convert between file formats by extension: H5MD, extended XYZ, LAMMPS, VTK, CSV
   strain     apply a quasistatic deformation; find and classify every contact change
 
 Run 'jamscope-cli COMMAND --help' for the options of a command.
