@@ -123,6 +123,11 @@ class TestFormats : public QObject {
     Q_OBJECT
     QTemporaryDir dir_;
     std::string file(const char* name) const { return dir_.filePath(name).toStdString(); }
+    /// The shear run written as a trajectory and read back.
+    Trajectory<Real> written() const {
+        writeTrajectory(file("t.h5"), shearRun().spec, shearRun().run);
+        return readTrajectory<Real>(file("t.h5"));
+    }
 
 private slots:
     void theRunHasAnEvent() {
@@ -169,8 +174,7 @@ private slots:
     // The events are stored with the trajectory and read back field by field.
     void eventsRoundTrip() {
         const ShearRun& s = shearRun();
-        writeTrajectory(file("t.h5"), s.spec, s.run);
-        const Trajectory<Real> t = readTrajectory<Real>(file("t.h5"));
+        const Trajectory<Real> t = written();
         QVERIFY(t.hasEvents);
         QCOMPARE(t.events.size(), s.run.events.size());
         for (std::size_t k = 0; k < t.events.size(); ++k)
@@ -282,9 +286,7 @@ private slots:
     // ---- multi-frame extended XYZ ---------------------------------------------------------------
 
     void multiFrameXyzRoundTrip() {
-        const ShearRun& s = shearRun();
-        writeTrajectory(file("t.h5"), s.spec, s.run);
-        const Trajectory<Real> t = readTrajectory<Real>(file("t.h5"));
+        const Trajectory<Real> t = written();
         writeExtendedXyzTrajectory(file("t.xyz"), t);
         QCOMPARE(extendedXyzFrameCount(file("t.xyz")), t.frames.size());
         for (long k = 0; k < static_cast<long>(t.frames.size()); ++k) {
@@ -305,9 +307,7 @@ private slots:
     // Each frame's comment line: the single-frame keys, the strain and the observables, every key
     // once, with U and H named.
     void multiFrameXyzKeys() {
-        const ShearRun& s = shearRun();
-        writeTrajectory(file("t.h5"), s.spec, s.run);
-        const Trajectory<Real> t = readTrajectory<Real>(file("t.h5"));
+        const Trajectory<Real> t = written();
         const std::vector<std::string> lines = splitLines(extendedXyzTrajectoryText(t));
         const std::size_t block = 16 + 2;
         QCOMPARE(lines.size(), block * t.frames.size());
@@ -357,9 +357,7 @@ private slots:
     // ---- CSV ------------------------------------------------------------------------------------
 
     void observablesCsvColumns() {
-        const ShearRun& s = shearRun();
-        writeTrajectory(file("t.h5"), s.spec, s.run);
-        const Trajectory<Real> t = readTrajectory<Real>(file("t.h5"));
+        const Trajectory<Real> t = written();
         const std::vector<std::string> rows = splitLines(observablesCsv(t));
         QCOMPARE(rows.size(), t.frames.size() + 1);
         const std::vector<std::string> header = splitCells(rows[0]);

@@ -95,6 +95,20 @@ class TestLammps : public QObject {
     QTemporaryDir dir_;
     std::string file(const char* name) const { return dir_.filePath(name).toStdString(); }
 
+    /// The data row's text, written to name, is refused by read with the row's words, and by
+    /// the fuzz entry point tryRead.
+    template <class Read, class TryRead>
+    void expectRefused(const char* name, Read read, TryRead tryRead) {
+        QFETCH(QString, text);
+        QFETCH(QStringList, words);
+        checks::writeText(file(name), text.toStdString());
+        const QString msg = checks::messageOf<BadInput>([&] { read(file(name)); });
+        QVERIFY2(!msg.startsWith('<') && msg.contains(name), qPrintable(msg));
+        for (const QString& w : words)
+            QVERIFY2(msg.contains(w), qPrintable(QString("'%1' not in: %2").arg(w, msg)));
+        QVERIFY(!tryRead(text.toStdString()));
+    }
+
 private slots:
     // Export -> import: identical, bit for bit, in both precisions.
     void dataRoundTrip() {
@@ -412,15 +426,9 @@ ITEM: ATOMS id xs ys zs diameter
             << QStringList{"line 2"};
     }
     void malformedData() {
-        QFETCH(QString, text);
-        QFETCH(QStringList, words);
-        checks::writeText(file("bad.data"), text.toStdString());
-        const QString msg =
-            checks::messageOf<BadInput>([&] { readLammpsData<double>(file("bad.data")); });
-        QVERIFY2(!msg.startsWith('<') && msg.contains("bad.data"), qPrintable(msg));
-        for (const QString& w : words)
-            QVERIFY2(msg.contains(w), qPrintable(QString("'%1' not in: %2").arg(w, msg)));
-        QVERIFY(!tryReadLammpsData(text.toStdString()).has_value());
+        expectRefused(
+            "bad.data", [&](const std::string& f) { readLammpsData<double>(f); },
+            [](const std::string& b) { return tryReadLammpsData(b).has_value(); });
     }
 
     void malformedDump_data() {
@@ -454,15 +462,9 @@ ITEM: ATOMS id xs ys zs diameter
         QTest::newRow("empty") << "" << QStringList{"no snapshot"};
     }
     void malformedDump() {
-        QFETCH(QString, text);
-        QFETCH(QStringList, words);
-        checks::writeText(file("bad.dump"), text.toStdString());
-        const QString msg =
-            checks::messageOf<BadInput>([&] { readLammpsDump<double>(file("bad.dump")); });
-        QVERIFY2(!msg.startsWith('<') && msg.contains("bad.dump"), qPrintable(msg));
-        for (const QString& w : words)
-            QVERIFY2(msg.contains(w), qPrintable(QString("'%1' not in: %2").arg(w, msg)));
-        QVERIFY(!tryReadLammpsDump(text.toStdString()).has_value());
+        expectRefused(
+            "bad.dump", [&](const std::string& f) { readLammpsDump<double>(f); },
+            [](const std::string& b) { return tryReadLammpsDump(b).has_value(); });
     }
 
     // The fuzz entry points never throw nor crash on damaged files: every prefix of valid files
