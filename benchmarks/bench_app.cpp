@@ -59,7 +59,7 @@ SessionSettings shearSettings(double step) {
 // Loads the packing, then times run(strain + K step) from the command to the end of the run.
 Result timedRun(Engine& engine, const QString& path, long steps, double step, PackingView* view) {
     EngineWorker* w = engine.worker();
-    engine.configure(shearSettings(step), Precision::LongDouble);
+    engine.configure(shearSettings(step)); // long double, the default
     engine.loadPacking(path);
     if (!QTest::qWaitFor([&] { return w->frameCount() >= 1 && !w->running(); }, 600000))
         return {};

@@ -73,7 +73,7 @@ Case presetCase(const std::string& name) {
     c.spec.protocol = p.protocol;
     c.spec.ensemble = p.ensemble;
     c.spec.targetPressure = p.pressure;
-    c.spec.minimizer.tolerance = p.ensemble == Ensemble::FixedPressure ? 1e-13 : 1e-14;
+    c.spec.minimizer.tolerance = paperTolerance(p.ensemble);
     return c;
 }
 

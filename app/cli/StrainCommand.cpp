@@ -62,8 +62,7 @@ int strain(Arguments& a, const std::string& in, const std::string& out,
         throw UsageError("strain: give --step or --adaptive, not both");
     run.step = step.value_or(preset ? preset->step : 1e-4);
     run.refine = a.real("refine", 1e-15, 1e-7).value_or(1e-9);
-    const double defaultTol = spec.ensemble == Ensemble::FixedPressure ? 1e-13 : 1e-14;
-    spec.minimizer.tolerance = a.real("tol", 0, 1).value_or(defaultTol);
+    spec.minimizer.tolerance = a.real("tol", 0, 1).value_or(paperTolerance(spec.ensemble));
     const auto eventsPath = a.text("events");
     const auto finalPath = a.text("final");
     a.finish();

@@ -32,6 +32,12 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
     precision_ = new QComboBox(run);
     precision_->addItem(tr("long double (80-bit)"), int(Precision::LongDouble));
     precision_->addItem(tr("double"), int(Precision::Double));
+    protocol_->setObjectName("protocol");
+    ensemble_->setObjectName("ensemble");
+    pressure_->setObjectName("targetPressure");
+    step_->setObjectName("step");
+    adaptive_->setObjectName("adaptive");
+    precision_->setObjectName("precision");
     form->addRow(tr("Protocol"), protocol_);
     form->addRow(tr("Ensemble"), ensemble_);
     form->addRow(tr("Target p"), pressure_);
@@ -92,29 +98,23 @@ void ControlPanel::saveDisplay() const {
     settings.setValue("display/images", images_->isChecked());
 }
 
-SessionSettings ControlPanel::settings() const {
-    SessionSettings s;
-    s.spec.protocol = Protocol(protocol_->currentData().toInt());
-    s.spec.ensemble = Ensemble(ensemble_->currentData().toInt());
-    if (s.spec.protocol == Protocol::Compression)
-        s.spec.ensemble = Ensemble::FixedPhi;
-    s.spec.targetPressure =
-        s.spec.ensemble == Ensemble::FixedPressure ? pressure_->text().toDouble() : 0.0;
-    s.spec.minimizer.tolerance = s.spec.ensemble == Ensemble::FixedPressure ? 1e-13 : 1e-14;
-    s.step = step_->text().toDouble();
-    if (!(s.step > 0))
-        s.step = 1e-4;
-    s.adaptive = adaptive_->isChecked();
-    s.motion = motion_->isChecked();
-    return s;
-}
-
-Precision ControlPanel::precision() const {
-    return Precision(precision_->currentData().toInt());
+ControlChoices ControlPanel::choices() const {
+    ControlChoices c;
+    c.protocol = Protocol(protocol_->currentData().toInt());
+    c.ensemble = Ensemble(ensemble_->currentData().toInt());
+    c.targetPressure = pressure_->text().toDouble();
+    c.step = step_->text().toDouble();
+    if (!(c.step > 0))
+        c.step = 1e-4;
+    c.adaptive = adaptive_->isChecked();
+    c.motion = motion_->isChecked();
+    c.precision = Precision(precision_->currentData().toInt());
+    return c;
 }
 
 void ControlPanel::setSettings(const SessionSettings& s) {
-    const QSignalBlocker b1(protocol_), b2(ensemble_), b3(pressure_), b4(step_), b5(adaptive_);
+    const QSignalBlocker b1(protocol_), b2(ensemble_), b3(pressure_), b4(step_), b5(adaptive_),
+        b6(precision_);
     protocol_->setCurrentIndex(protocol_->findData(int(s.spec.protocol)));
     ensemble_->setCurrentIndex(ensemble_->findData(int(s.spec.ensemble)));
     if (s.spec.ensemble == Ensemble::FixedPressure)
@@ -122,6 +122,7 @@ void ControlPanel::setSettings(const SessionSettings& s) {
     pressure_->setEnabled(s.spec.ensemble == Ensemble::FixedPressure);
     step_->setText(QString::number(s.step, 'g', 6));
     adaptive_->setChecked(s.adaptive);
+    precision_->setCurrentIndex(precision_->findData(int(s.precision)));
 }
 
 DiskColoring ControlPanel::coloring() const {

@@ -1,7 +1,10 @@
 #pragma once
 // The controls of a session: protocol, ensemble (with the target pressure), step size or adaptive
-// stepping, precision, and the display choices of the packing view. Emits the settings as a whole;
-// the window forwards them to the engine.
+// stepping, precision, and the display choices of the packing view. The session settings live in
+// the engine thread: the panel shows them (setSettings) and emits the user's choices, which the
+// engine merges into them (ControlChoices), so that nothing the panel does not show (the
+// direction of Reverse) is reset by a change of a control.
+#include "EngineWorker.hpp"
 #include "PackingView.hpp"
 #include "session/Session.hpp"
 #include <QWidget>
@@ -18,8 +21,8 @@ class ControlPanel : public QWidget {
 public:
     explicit ControlPanel(QWidget* parent = nullptr);
 
-    SessionSettings settings() const;
-    Precision precision() const;
+    ControlChoices choices() const;
+    /// Shows the engine's settings (emits nothing).
     void setSettings(const SessionSettings& s);
     DiskColoring coloring() const;
     bool showContacts() const;

@@ -29,10 +29,13 @@ void Engine::generate(const GenerateRequest& request) {
     QMetaObject::invokeMethod(
         worker_, [w = worker_, request] { w->generate(request); }, Qt::QueuedConnection);
 }
-void Engine::configure(const SessionSettings& settings, Precision precision) {
+void Engine::configure(const SessionSettings& settings) {
     QMetaObject::invokeMethod(
-        worker_, [w = worker_, settings, precision] { w->configure(settings, precision); },
-        Qt::QueuedConnection);
+        worker_, [w = worker_, settings] { w->configure(settings); }, Qt::QueuedConnection);
+}
+void Engine::choose(const ControlChoices& choices) {
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_, choices] { w->choose(choices); }, Qt::QueuedConnection);
 }
 void Engine::step() {
     QMetaObject::invokeMethod(

@@ -19,7 +19,8 @@ public:
     void loadPacking(const QString& path);
     void loadPreset(const QString& name);
     void generate(const GenerateRequest& request);
-    void configure(const SessionSettings& settings, Precision precision);
+    void configure(const SessionSettings& settings);
+    void choose(const ControlChoices& choices);
     void step();
     void run(double target = std::numeric_limits<double>::infinity());
     void pause() { worker_->pause(); }

@@ -1,7 +1,7 @@
 #include "EngineWorker.hpp"
 #include "Error.hpp"
-#include "protocols/Preset.hpp"
 #include "io/PackingFile.hpp"
+#include "protocols/Preset.hpp"
 #include <QMutexLocker>
 #include <cmath>
 #include <limits>
@@ -9,10 +9,21 @@
 
 namespace jamscope {
 
+void ControlChoices::applyTo(SessionSettings& s) const {
+    s.spec.protocol = protocol;
+    s.spec.ensemble = protocol == Protocol::Compression ? Ensemble::FixedPhi : ensemble;
+    s.spec.targetPressure = s.spec.ensemble == Ensemble::FixedPressure ? targetPressure : 0.0;
+    s.spec.minimizer.tolerance = paperTolerance(s.spec.ensemble);
+    s.step = step;
+    s.adaptive = adaptive;
+    s.motion = motion;
+    s.precision = precision;
+}
+
 EngineWorker::EngineWorker(QObject* parent) : QObject(parent) {
     qRegisterMetaType<SessionSettings>();
     qRegisterMetaType<GenerateRequest>();
-    qRegisterMetaType<Precision>();
+    qRegisterMetaType<ControlChoices>();
 }
 
 EngineWorker::~EngineWorker() = default;
@@ -100,7 +111,7 @@ void EngineWorker::guarded(const char* what, F&& f) {
 }
 
 void EngineWorker::start(const Packing<long double>& initial, const QString& title) {
-    std::unique_ptr<Session> next = Session::create(precision_, initial, settings_);
+    std::unique_ptr<Session> next = Session::create(initial, settings_);
     session_ = std::move(next);
     clearHistory();
     emit sessionStarted(title);
@@ -119,16 +130,20 @@ void EngineWorker::loadPacking(const QString& path) {
 void EngineWorker::loadPreset(const QString& name) {
     guarded("Preset", [&] {
         const Preset preset = jamscope::loadPreset(name.toStdString());
-        SessionSettings s = settings_;
-        s.spec.protocol = preset.protocol;
-        s.spec.ensemble = preset.ensemble;
-        s.spec.targetPressure = preset.pressure;
-        s.spec.minimizer.tolerance = preset.ensemble == Ensemble::FixedPressure ? 1e-13 : 1e-14;
-        s.step = preset.step;
-        s.direction = preset.to >= 0 ? 1 : -1;
-        settings_ = s;
-        start(readPacking<long double>(preset.packingPath), QString::fromStdString(preset.title));
+        const SessionSettings previous = settings_;
+        settings_ = presetSettings(preset, settings_);
+        try {
+            start(readPacking<long double>(preset.packingPath),
+                  QString::fromStdString(preset.title));
+        } catch (...) {
+            settings_ = previous; // the last good session stays, and so do its settings
+            throw;
+        }
+        // Towards the preset's end strain.
+        settings_.direction = preset.to >= session_->strain() ? 1 : -1;
+        session_->configure(settings_);
         emit presetLoaded(name, settings_);
+        emit settingsChanged(settings_);
     });
 }
 
@@ -156,22 +171,36 @@ void EngineWorker::generate(const GenerateRequest& request) {
     emit busyChanged(false);
 }
 
-void EngineWorker::configure(const SessionSettings& settings, Precision precision) {
+void EngineWorker::configure(const SessionSettings& settings) {
+    apply(settings);
+}
+
+void EngineWorker::choose(const ControlChoices& choices) {
+    SessionSettings s = settings_;
+    choices.applyTo(s);
+    apply(s);
+}
+
+void EngineWorker::apply(const SessionSettings& settings) {
     guarded("Settings", [&] {
-        const bool precisionChanged = precision != precision_;
+        const SessionSettings previous = settings_;
         settings_ = settings;
-        precision_ = precision;
-        if (!session_)
-            return;
-        if (precisionChanged) {
-            start(
-                session_->state(),
-                QStringLiteral("Precision: %1").arg(QString::fromStdString(toString(precision_))));
-            return;
+        try {
+            if (session_ && settings_.precision != previous.precision) {
+                start(session_->state(),
+                      QStringLiteral("Precision: %1")
+                          .arg(QString::fromStdString(toString(settings_.precision))));
+            } else if (session_) {
+                const long before = session_->index();
+                const FramePtr f = session_->configure(settings_);
+                publish(f, f->index != before);
+            }
+        } catch (...) {
+            settings_ = previous;
+            emit settingsChanged(settings_);
+            throw;
         }
-        const long before = session_->index();
-        const FramePtr f = session_->configure(settings_);
-        publish(f, f->index != before);
+        emit settingsChanged(settings_);
     });
 }
 
@@ -221,6 +250,7 @@ void EngineWorker::reverse() {
     settings_.direction = -settings_.direction;
     if (session_)
         session_->configure(settings_);
+    emit settingsChanged(settings_);
     emit message(settings_.direction > 0 ? QStringLiteral("Straining forward")
                                          : QStringLiteral("Straining backward"));
 }

@@ -9,10 +9,10 @@
 // immutable) to scrub back in time. If the history cannot be spilled, errorOccurred() says so once
 // per session and the frames stay in memory. Pause is not a queued command: pause() sets an atomic
 // flag that the minimizer polls, so a run stops within one minimization step.
-#include "session/Frame.hpp"
-#include "session/FrameHistory.hpp"
 #include "generation/HexagonalCrystal.hpp"
 #include "generation/JammingGenerator.hpp"
+#include "session/Frame.hpp"
+#include "session/FrameHistory.hpp"
 #include "session/Session.hpp"
 #include <QMutex>
 #include <QObject>
@@ -22,6 +22,22 @@
 #include <optional>
 
 namespace jamscope {
+
+/// What the control panel chooses. The worker merges it into its session settings, which it alone
+/// owns: the direction (Reverse), the refinement width and the memory budgets are not the panel's
+/// and are kept.
+struct ControlChoices {
+    Protocol protocol = Protocol::Shear;
+    Ensemble ensemble = Ensemble::FixedPhi;
+    double targetPressure = 1e-4; ///< used at fixed pressure only
+    double step = 1e-4;
+    bool adaptive = false;
+    bool motion = true;
+    Precision precision = Precision::LongDouble;
+    /// Into these settings: isotropic compression is at fixed phi, and the tolerance is the
+    /// paper's for the ensemble (paperTolerance).
+    void applyTo(SessionSettings& settings) const;
+};
 
 /// What "New packing" asks for: a disordered packing (JammingSpec) or a crystal (CrystalSpec).
 struct GenerateRequest {
@@ -59,7 +75,11 @@ public slots:
     void loadPacking(const QString& path);
     void loadPreset(const QString& name);
     void generate(const jamscope::GenerateRequest& request);
-    void configure(const jamscope::SessionSettings& settings, jamscope::Precision precision);
+    /// Replaces the session settings as a whole (a change of precision restarts the session
+    /// from the current state).
+    void configure(const jamscope::SessionSettings& settings);
+    /// Merges the control panel's choices into the session settings.
+    void choose(const jamscope::ControlChoices& choices);
     void step();
     /// Steps until paused, or until `target` if it is finite.
     void run(double target);
@@ -78,9 +98,12 @@ signals:
     void sessionStarted(const QString& title);
     /// A preset was loaded with these settings.
     void presetLoaded(const QString& name, const jamscope::SessionSettings& settings);
+    /// The session settings changed (configure, choose, reverse, a preset, a file opened).
+    void settingsChanged(const jamscope::SessionSettings& settings);
 
 private:
     void start(const Packing<long double>& initial, const QString& title);
+    void apply(const SessionSettings& settings);
     void publish(const FramePtr& frame, bool appendToHistory);
     void record(const FramePtr& frame);
     void clearHistory();
@@ -88,8 +111,7 @@ private:
     void guarded(const char* what, F&& f);
 
     std::unique_ptr<Session> session_;
-    SessionSettings settings_;
-    Precision precision_ = Precision::LongDouble;
+    SessionSettings settings_; ///< the one copy of the session settings
     std::atomic<bool> pause_{false};
     std::atomic<bool> running_{false};
     std::atomic<bool> framePending_{false};
@@ -105,4 +127,4 @@ private:
 
 Q_DECLARE_METATYPE(jamscope::SessionSettings)
 Q_DECLARE_METATYPE(jamscope::GenerateRequest)
-Q_DECLARE_METATYPE(jamscope::Precision)
+Q_DECLARE_METATYPE(jamscope::ControlChoices)

@@ -4,9 +4,9 @@
 #include "NewPackingDialog.hpp"
 #include "PackingView.hpp"
 #include "PlotPanel.hpp"
-#include "protocols/Preset.hpp"
 #include "StatusPanel.hpp"
 #include "Timeline.hpp"
+#include "protocols/Preset.hpp"
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
@@ -108,9 +108,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         w, &EngineWorker::message, this,
         [this](const QString& m) { statusBar()->showMessage(m, 5000); }, Qt::QueuedConnection);
     connect(
-        w, &EngineWorker::presetLoaded, this,
-        [this](const QString&, const SessionSettings& s) { controls_->setSettings(s); },
-        Qt::QueuedConnection);
+        w, &EngineWorker::settingsChanged, this,
+        [this](const SessionSettings& s) { controls_->setSettings(s); }, Qt::QueuedConnection);
     connect(controls_, &ControlPanel::settingsChanged, this, &MainWindow::applySettings);
     connect(controls_, &ControlPanel::displayChanged, this, &MainWindow::applyDisplay);
     connect(timeline_, &Timeline::scrubbed, this, [this](long index) {
@@ -309,7 +308,7 @@ void MainWindow::showEventAt(long before, long after) {
 }
 
 void MainWindow::applySettings() {
-    engine_.configure(controls_->settings(), controls_->precision());
+    engine_.choose(controls_->choices());
 }
 
 void MainWindow::applyDisplay() {

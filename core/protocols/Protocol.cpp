@@ -56,6 +56,10 @@ void ProtocolSpec::validate() const {
         throw BadInput("the minimization tolerance must be > 0");
 }
 
+double paperTolerance(Ensemble ensemble) {
+    return ensemble == Ensemble::FixedPressure ? 1e-13 : 1e-14;
+}
+
 Strain responseStrain(const ProtocolSpec& spec) {
     switch (spec.protocol) {
     case Protocol::Shear:

@@ -30,6 +30,11 @@ struct ProtocolSpec {
     void validate() const;
 };
 
+/// The paper's force-balance tolerance for an ensemble (Sec. II A-D): sum_i |f_i| < 1e-14 at fixed
+/// phi, and sum over the particle and box coordinates of |grad H| < 1e-13 at fixed pressure. The
+/// default of every run of a protocol (the app's sessions and presets, `jamscope-cli strain`).
+double paperTolerance(Ensemble ensemble);
+
 /// The strain coordinate whose derivatives the linear response takes for this protocol.
 Strain responseStrain(const ProtocolSpec& spec);
 /// The name of the protocol's strain variable: "gamma", "eta" or "phi".

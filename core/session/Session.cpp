@@ -1,6 +1,7 @@
 #include "session/Session.hpp"
 #include "Error.hpp"
 #include "io/TrajectoryFile.hpp"
+#include "protocols/Preset.hpp"
 #include <deque>
 
 namespace jamscope {
@@ -15,7 +16,6 @@ public:
         push(protocol_.state(), protocol_.record(), {});
     }
 
-    Precision precision() const override { return precisionOf<Real>(); }
     const SessionSettings& settings() const override { return settings_; }
     FramePtr current() const override { return frame_; }
     long index() const override { return history_.back().index; }
@@ -147,9 +147,20 @@ private:
 
 } // namespace
 
-std::unique_ptr<Session> Session::create(Precision precision, const Packing<long double>& initial,
+SessionSettings presetSettings(const Preset& preset, SessionSettings base) {
+    base.spec.protocol = preset.protocol;
+    base.spec.ensemble = preset.ensemble;
+    base.spec.targetPressure = preset.pressure;
+    base.spec.minimizer.tolerance = paperTolerance(preset.ensemble);
+    base.step = preset.step;
+    base.stopAt = preset.to;
+    base.direction = 1;
+    return base;
+}
+
+std::unique_ptr<Session> Session::create(const Packing<long double>& initial,
                                          const SessionSettings& settings) {
-    if (precision == Precision::LongDouble)
+    if (settings.precision == Precision::LongDouble)
         return std::make_unique<SessionImpl<long double>>(initial, settings);
     return std::make_unique<SessionImpl<double>>(initial, settings);
 }

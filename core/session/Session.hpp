@@ -2,33 +2,46 @@
 // An interactive session on one packing: the state a user steps forward and back through. It owns
 // the quasistatic protocol in the chosen precision, the history of accepted states (bounded), and
 // turns each state into a Frame. No Qt: the app's worker thread drives it, tests call it directly.
-#include "session/Frame.hpp"
+#include "Real.hpp"
 #include "protocols/StrainRun.hpp"
+#include "session/Frame.hpp"
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <memory>
 
 namespace jamscope {
 
+struct Preset;
+
+/// Everything that decides how a session steps. The app keeps one copy, in its engine thread.
 struct SessionSettings {
     ProtocolSpec spec;
+    Precision precision = Precision::LongDouble;
     double step = 1e-4;   ///< magnitude of one step
     double direction = 1; ///< +1 or -1 (reverse flips it)
     bool adaptive = false;
     bool motion = true; ///< compute and copy the motion field into frames
     double refine = 1e-9;
+    /// Where a Run stops when it lies ahead in the current direction (NaN: nowhere); a preset's
+    /// end strain.
+    double stopAt = std::numeric_limits<double>::quiet_NaN();
     /// Memory for past states (step back); past it the oldest are forgotten.
     std::size_t historyBytes = std::size_t(256) << 20;
 };
 
+/// The settings of a preset's protocol (protocol, ensemble, target pressure, the paper's
+/// tolerance, step, end strain and direction), the rest taken from base.
+SessionSettings presetSettings(const Preset& preset, SessionSettings base = {});
+
 class Session {
 public:
     /// Minimizes the initial packing in the protocol's ensemble; throws BadInput.
-    static std::unique_ptr<Session> create(Precision precision, const Packing<long double>& initial,
+    /// In settings.precision.
+    static std::unique_ptr<Session> create(const Packing<long double>& initial,
                                            const SessionSettings& settings);
     virtual ~Session() = default;
 
-    virtual Precision precision() const = 0;
     virtual const SessionSettings& settings() const = 0;
     /// Replaces the protocol settings; a change of protocol, ensemble or target pressure
     /// re-minimizes the current state in the new ensemble (a new history entry).

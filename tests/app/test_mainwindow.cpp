@@ -9,6 +9,7 @@
 #include "Timeline.hpp"
 #include <QAction>
 #include <QComboBox>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -98,6 +99,33 @@ private slots:
         QCOMPARE(w.events()->eventCount(), 1);
         QCOMPARE(w.timeline()->eventMarkCount(), 1);
         QVERIFY(std::abs(w.events()->eventModel()->event(0).strain - 0.0038878) < 1e-6);
+    }
+
+    // Reverse is kept when a control changes, the precision included (issue 11, item 5): the
+    // session settings have one owner, the engine thread, and the controls only send their own
+    // choices.
+    void reverseSurvivesAChangeOfTheControls() {
+        MainWindow w;
+        w.setHeadless(true);
+        w.show();
+        w.openPreset("gamma-pressure");
+        QVERIFY(waitForFrame(w, 0));
+        const double start = w.shownFrame()->strain;
+        action(w, "Reverse")->trigger();
+        auto* step = w.controls()->findChild<QLineEdit*>("step");
+        QVERIFY(step);
+        step->setText("2e-4");
+        QVERIFY(QMetaObject::invokeMethod(step, "editingFinished"));
+        auto* precision = w.controls()->findChild<QComboBox*>("precision");
+        precision->setCurrentIndex(precision->findData(int(Precision::Double)));
+        QVERIFY(QTest::qWaitFor([&] { return w.shownFrame()->precision == "double"; }, 30000));
+        const long index = w.shownFrame()->index;
+        action(w, "Step")->trigger();
+        QVERIFY(waitForFrame(w, index + 1));
+        QVERIFY2(std::abs(w.shownFrame()->strain - (start - 2e-4)) < 1e-12,
+                 qPrintable(QString::number(w.shownFrame()->strain, 'g', 17)));
+        QCOMPARE(precision->currentData().toInt(), int(Precision::Double));
+        QVERIFY(w.errors().isEmpty());
     }
 
     void corruptFileKeepsThePreviousState() {

@@ -28,7 +28,8 @@ void presetWithStep(Engine& e, const QString& name, double step,
     QVERIFY(QTest::qWaitFor([&] { return loaded.count() >= 1; }, 60000));
     SessionSettings s = loaded.first().at(1).value<SessionSettings>();
     s.step = step;
-    e.configure(s, precision);
+    s.precision = precision;
+    e.configure(s);
 }
 
 // Waits until the worker has a session with a first frame.
@@ -83,7 +84,7 @@ class TestWorker : public QObject {
 private slots:
     void stepYieldsExactlyOneFrame() {
         Engine e;
-        e.configure(shear(1e-4), Precision::LongDouble);
+        e.configure(shear(1e-4));
         QSignalSpy ready(e.worker(), &EngineWorker::frameReady);
         e.loadPreset("gamma-pressure");
         // The first frame's signal, which comes just after the frame enters the history: re-arm
@@ -107,7 +108,7 @@ private slots:
 
     void runThenPauseStopsWithinOneMinimization() {
         Engine e;
-        e.configure(shear(1e-5), Precision::LongDouble);
+        e.configure(shear(1e-5));
         e.loadPreset("crystal");
         QVERIFY(waitForFrames(e, 1));
         QSignalSpy busy(e.worker(), &EngineWorker::busyChanged);
@@ -149,9 +150,33 @@ private slots:
                 frames.size() >= 6);
     }
 
+    // The control panel's choices are merged into the engine's settings: Reverse is kept.
+    void choicesKeepTheDirection() {
+        Engine e;
+        presetWithStep(e, "gamma-pressure", 1e-3, Precision::Double);
+        QVERIFY(waitForDoubleSession(e));
+        QSignalSpy changed(e.worker(), &EngineWorker::settingsChanged);
+        e.reverse();
+        ControlChoices c;
+        c.protocol = Protocol::Shear;
+        c.ensemble = Ensemble::FixedPressure;
+        c.targetPressure = 1e-4;
+        c.step = 5e-4;
+        c.precision = Precision::Double;
+        e.choose(c);
+        e.step();
+        QVERIFY(waitForFrames(e, 2));
+        QVERIFY(std::abs(e.worker()->frameAt(1)->strain + 5e-4) < 1e-15);
+        QVERIFY(QTest::qWaitFor([&] { return changed.count() >= 2; }, 5000));
+        const auto s = changed.last().at(0).value<SessionSettings>();
+        QCOMPARE(s.direction, -1.0);
+        QCOMPARE(s.step, 5e-4);
+        QCOMPARE(s.spec.minimizer.tolerance, paperTolerance(Ensemble::FixedPressure));
+    }
+
     void destroyingMidRunShutsDownCleanly() {
         auto e = std::make_unique<Engine>();
-        e->configure(shear(1e-6), Precision::LongDouble);
+        e->configure(shear(1e-6));
         e->loadPreset("crystal");
         QVERIFY(waitForFrames(*e, 1));
         e->run();
@@ -166,7 +191,7 @@ private slots:
 
     void badInputKeepsTheLastGoodState() {
         Engine e;
-        e.configure(shear(1e-4), Precision::LongDouble);
+        e.configure(shear(1e-4));
         e.loadPreset("point");
         QVERIFY(waitForFrames(e, 1));
         QSignalSpy errors(e.worker(), &EngineWorker::errorOccurred);

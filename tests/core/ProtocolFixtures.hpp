@@ -37,7 +37,7 @@ inline jamscope::ProtocolSpec spec(jamscope::Protocol protocol, jamscope::Ensemb
     s.protocol = protocol;
     s.ensemble = ensemble;
     s.targetPressure = pressure;
-    s.minimizer.tolerance = ensemble == jamscope::Ensemble::FixedPressure ? 1e-13 : 1e-14;
+    s.minimizer.tolerance = jamscope::paperTolerance(ensemble);
     return s;
 }
 

@@ -1,8 +1,8 @@
-// The interactive session (core/session/Session.hpp): a step back lands on a frame identical to the one
-// first shown for that state, and the memory for past states is bounded by historyBytes.
+// The interactive session (core/session/Session.hpp): a step back lands on a frame identical to the
+// one first shown for that state, and the memory for past states is bounded by historyBytes.
+#include "io/PackingFile.hpp"
 #include "protocols/Preset.hpp"
 #include "session/Session.hpp"
-#include "io/PackingFile.hpp"
 #include <QtTest>
 
 using namespace jamscope;
@@ -11,14 +11,9 @@ namespace {
 
 std::unique_ptr<Session> pointPresetSession(std::size_t historyBytes) {
     const Preset preset = loadPreset("point");
-    SessionSettings s;
-    s.spec.protocol = preset.protocol;
-    s.spec.ensemble = preset.ensemble;
-    s.spec.targetPressure = preset.pressure;
-    s.spec.minimizer.tolerance = 1e-13;
-    s.step = 1e-3;
+    SessionSettings s = presetSettings(preset);
     s.historyBytes = historyBytes;
-    return Session::create(Precision::LongDouble, readPacking<long double>(preset.packingPath), s);
+    return Session::create(readPacking<long double>(preset.packingPath), s);
 }
 
 // Steps one at a time to `steps` frames after the first and returns every frame shown.
