@@ -39,8 +39,7 @@ public:
 
 private:
     RunResult<Real> steps() {
-        result_.records.push_back(protocol_.record());
-        result_.states.push_back(protocol_.state());
+        keep();
         const double start = protocol_.strain();
         const double direction = s_.target >= start ? 1.0 : -1.0;
         double dq = s_.step;
@@ -74,12 +73,20 @@ private:
                     dq = s_.step;
             }
             protocol_.accept(next.state, next.record);
-            result_.records.push_back(protocol_.record());
-            result_.states.push_back(protocol_.state());
+            ++result_.steps;
+            keep();
             if (cb_.onStep)
                 cb_.onStep(protocol_.record(), protocol_.state());
         }
         return std::move(result_);
+    }
+
+    // The accepted state, into the result if the caller wants every one.
+    void keep() {
+        if (!cb_.keepStates)
+            return;
+        result_.records.push_back(protocol_.record());
+        result_.states.push_back(protocol_.state());
     }
 
     bool cancelled() const { return s_.cancel && s_.cancel->load(std::memory_order_relaxed); }
@@ -162,7 +169,7 @@ private:
                 hi = std::move(m);
             }
             ContactChange c = describeChange(protocol_, lo.state, lo.record, hi.state, hi.record);
-            c.stepIndex = static_cast<int>(result_.records.size());
+            c.stepIndex = static_cast<int>(result_.steps + 1);
             result_.events.push_back(c);
             if (cb_.onEvent)
                 cb_.onEvent(c);

@@ -37,8 +37,11 @@ struct RunSettings {
 
 template <class Real>
 struct RunResult {
-    std::vector<StateRecord<Real>> records; ///< every accepted state, the initial one first
-    std::vector<Packing<Real>> states;      ///< the packing of each record
+    /// Every accepted state, the initial one first, and its packing (empty unless the callbacks
+    /// ask to keep them).
+    std::vector<StateRecord<Real>> records;
+    std::vector<Packing<Real>> states;
+    long steps = 0; ///< states accepted after the initial one
     std::vector<ContactChange> events;
     long minimizations = 0;
     bool cancelled = false;
@@ -49,6 +52,10 @@ template <class Real>
 struct RunCallbacks {
     std::function<void(const StateRecord<Real>&, const Packing<Real>&)> onStep;
     std::function<void(const ContactChange&)> onEvent;
+    /// Keep every state and record in the result (a trajectory writer wants them). A caller that
+    /// takes them from onStep (the app's session, with its own bounded history) clears it, and a
+    /// run of any length then holds only the few states it works on (about 33 kB each at N = 256).
+    bool keepStates = true;
 };
 
 template <class Real>

@@ -52,6 +52,7 @@ public:
         protocol_ = QuasistaticProtocol<Real>(protocol_.state(), protocol_.record(), s.spec);
         std::vector<ContactChange> pending;
         RunCallbacks<Real> cb;
+        cb.keepStates = false; // history_ keeps them, within its budget
         cb.onEvent = [&](const ContactChange& e) { pending.push_back(e); };
         cb.onStep = [&](const StateRecord<Real>& r, const Packing<Real>& p) {
             push(p, r, std::move(pending));

@@ -2,11 +2,15 @@
 // minimization; commands during a run are honoured in order; destroying the engine mid-run shuts
 // the thread down cleanly; bad input becomes an error message and the last good state stays.
 #include "Engine.hpp"
+#include "generation/JammingGenerator.hpp"
+#include "io/PackingFile.hpp"
 #include "io/TrajectoryFile.hpp"
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <algorithm>
 #include <chrono>
+#include <malloc.h>
 
 using namespace jamscope;
 
@@ -65,6 +69,13 @@ bool stepAndKeep(Engine& e, int count, std::vector<FramePtr>& kept) {
         kept.push_back(e.worker()->frameAt(next));
     }
     return true;
+}
+
+// The bytes this process holds on its heap: every malloc, new and Eigen allocation in use
+// (glibc's count over all arenas, plus the blocks it maps on its own).
+std::size_t heapInUse() {
+    const struct mallinfo2 m = mallinfo2();
+    return m.uordblks + m.hblkhd;
 }
 
 void compareStates(const Frame& a, const Frame& b) {
@@ -274,6 +285,55 @@ private slots:
         }
         QVERIFY(std::abs(kept[8]->strain - (kept[7]->strain + 1e-3)) < 1e-12);
         QCOMPARE(errors.count(), 0);
+    }
+
+    // The long-session check (issue 11, item 6): a Run's memory stays within the configured budget
+    // however long it runs. An hour of interactive use at N = 256 is about 25,000 steps (7 a
+    // second, docs/benchmarks.md), which kept every state (33 kB each in long double) in the run's
+    // result: 0.8 GB against the default budgets of 2 x 256 MiB. Here 1,500 cheap steps at
+    // N = 256 (shear steps of 1e-6 in double, with the contact changes they cross) run against
+    // budgets of 2 MiB for past states and 2 MiB for frames: the same growth per step, at eight
+    // times the budgets. The worker is driven from this thread, as the engine thread drives it,
+    // and the heap is sampled at every frame.
+    void aLongRunStaysWithinItsMemoryBudget() {
+        JammingSpec jam;
+        jam.n = 256;
+        jam.pressure = 1e-3;
+        jam.seed = 1;
+        QTemporaryDir dir;
+        const QString path = dir.filePath("n256.h5");
+        writePacking(path.toStdString(), generateJammed<double>(jam).packing);
+        constexpr std::size_t budget = std::size_t(2) << 20;
+        constexpr long steps = 1500;
+        EngineWorker w;
+        w.setHistoryBudget(budget);
+        w.setHistorySpillFolder(dir.path());
+        SessionSettings s = shear(1e-6);
+        s.precision = Precision::Double;
+        s.historyBytes = budget;
+        w.configure(s);
+        w.loadPacking(path);
+        QCOMPARE(w.frameCount(), 1L);
+        QCOMPARE(w.frameAt(0)->size(), 256);
+        std::size_t peak = 0;
+        w.takeLatestFrame(); // the first frame, taken as the window does: re-arms frameReady
+        QObject::connect(&w, &EngineWorker::frameReady, [&] {
+            w.takeLatestFrame(); // as the window does, which re-arms frameReady
+            peak = std::max(peak, heapInUse());
+        });
+        const std::size_t before = heapInUse();
+        w.run(steps * 1e-6);
+        QCOMPARE(w.frameCount(), steps + 1);
+        QVERIFY(std::abs(w.frameAt(steps)->strain - steps * 1e-6) < 1e-15);
+        // Beyond the two budgets the run holds the few states it works on (a step and its
+        // refinement bracket), one sparse factorization, one frame and its spill image: measured
+        // at 4.1 MiB in all, 1 MiB allowed for them. Keeping every state, as the run did before,
+        // held 31.9 MiB more.
+        constexpr std::size_t working = std::size_t(1) << 20;
+        const double grown = (double(peak) - double(before)) / (1 << 20);
+        qInfo("heap: %.2f MiB before the run, %.2f MiB more at its peak (budgets 2 x %.0f MiB)",
+              double(before) / (1 << 20), grown, double(budget) / (1 << 20));
+        QVERIFY2(peak <= before + 2 * budget + working, qPrintable(QString::number(grown)));
     }
 
     // The spill folder's parent is a regular file: one error, and every frame stays in memory.
