@@ -24,13 +24,18 @@
 // memory (over the budget), spilling stops until clear(), and spillError() says why. A record that
 // cannot be read back makes at() throw an IoError.
 //
-// Thread-safe: one internal mutex, so one thread may append while others read. The HDF5 calls
-// (io/FrameImage) hold one process-wide mutex of their own.
+// Thread-safe: one thread may change the history (append, truncate, clear, setBudget; they are
+// serialized by a mutex of their own) while others read it. Readers never wait on disk I/O they
+// did not ask for: the spill file is written, and read back, outside the mutex that guards the
+// frames, so that size() and at() of a frame in memory return at once while a frame is being
+// spilled. A frame being spilled stays in memory (and readable) until its record is written. The
+// HDF5 calls (io/FrameImage) hold one process-wide mutex of their own.
 #include "session/Frame.hpp"
 #include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -77,6 +82,9 @@ public:
     std::string spillError() const;
     /// The spill file ("" before the first spill).
     std::filesystem::path spillPath() const;
+    /// Called on the changing thread before each frame is written to the spill file, with the
+    /// frame's index and no lock held: to watch the spilling, or (tests) to stand for a slow disk.
+    void setSpillHook(std::function<void(long index)> hook);
 
 private:
     struct Resident {
@@ -94,20 +102,32 @@ private:
         std::size_t bytes = 0;
     };
 
+    /// What a spill needs to know, taken under the lock.
+    struct SpillJob {
+        FramePtr frame;
+        std::uint64_t offset = 0;
+        std::shared_ptr<ScratchFile> file;
+        std::filesystem::path folder;
+    };
+
     std::size_t residentLimit() const { return budget_ - cacheLimit(); }
     std::size_t cacheLimit() const { return budget_ / 8; }
+    // Called with change_ held and mutex_ not held.
     void spillOverBudget();
-    bool spillOldest();
-    FramePtr readBack(long index) const;
+    bool nextSpill(SpillJob& job) const;
+    static FramePtr readBack(const ScratchFile& file, const Record& record, long index);
     void remember(long index, const FramePtr& frame) const;
     void trimCache(std::size_t limit) const;
 
-    mutable std::mutex mutex_;
+    std::mutex change_;        ///< serializes the changes (held while spilling)
+    mutable std::mutex mutex_; ///< guards everything below, never held during I/O
     std::size_t budget_;
     std::filesystem::path folder_;
-    std::unique_ptr<ScratchFile> file_; ///< created by the first spill
-    std::vector<Record> spilled_;       ///< frames 0 .. spilled_.size() - 1
-    std::deque<Resident> resident_;     ///< the frames after them, in memory
+    std::shared_ptr<ScratchFile> file_; ///< created by the first spill; a reader may share it
+    long generation_ = 0;               ///< counts truncate() and clear(): records may change
+    std::function<void(long)> spillHook_;
+    std::vector<Record> spilled_;   ///< frames 0 .. spilled_.size() - 1
+    std::deque<Resident> resident_; ///< the frames after them, in memory
     std::size_t residentBytes_ = 0;
     mutable std::deque<Cached> cache_; ///< spilled frames read back, most recent last
     mutable std::size_t cacheBytes_ = 0;

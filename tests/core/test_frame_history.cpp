@@ -13,9 +13,11 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <future>
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <thread>
 
 using namespace jamscope;
 namespace fs = std::filesystem;
@@ -343,6 +345,89 @@ private slots:
         history.append(shared(sampleFrame(0, 32, 3)));
         history.append(shared(sampleFrame(1, 32, 3)));
         COMPARE_FRAMES(*history.at(0), sampleFrame(0, 32, 3));
+    }
+
+    // A reader never waits for a spill (issue 11, item 7). The spill hook stands for a disk that
+    // does not answer: it holds the appending thread inside the spill of frame 0 until a reader
+    // has asked for the size and for frame 0, which is still in memory while it is written. Were
+    // the frames locked while spilling (as they were), the reader would wait for the writer,
+    // which waits for the reader; the 60 s bounds end that deadlock and the test fails.
+    void readersDoNotWaitForASpill() {
+        QTemporaryDir dir;
+        const std::size_t frame = frameBytes(sampleFrame(0, 16));
+        // Room for three frames in memory (the cache takes an eighth): the fourth spills one.
+        FrameHistory history(4 * frame, dir.path().toStdString());
+        std::promise<void> spilling, answered;
+        std::shared_future<void> released = answered.get_future().share();
+        std::atomic<int> spills{0};
+        history.setSpillHook([&](long) {
+            if (spills++ == 0) {
+                spilling.set_value();
+                released.wait_for(std::chrono::seconds(60));
+            }
+        });
+        std::thread writer([&] {
+            for (long k = 0; k < 6; ++k)
+                history.append(shared(sampleFrame(k, 16)));
+        });
+        const bool inSpill =
+            spilling.get_future().wait_for(std::chrono::seconds(60)) == std::future_status::ready;
+        auto reader = std::async(std::launch::async,
+                                 [&] { return std::make_pair(history.size(), history.at(0)); });
+        const bool read = reader.wait_for(std::chrono::seconds(60)) == std::future_status::ready;
+        answered.set_value();
+        writer.join();
+        QVERIFY(inSpill);
+        QVERIFY2(read, "the reader waited for the spill");
+        const auto [size, first] = reader.get();
+        QCOMPARE(size, 4L);
+        QVERIFY(first);
+        QCOMPARE(first->index, 0L);
+        // The spill went on afterwards: frame 0 and the others come back from the file.
+        QCOMPARE(history.size(), 6L);
+        QCOMPARE(history.spilledCount(), 3L);
+        QVERIFY(spills.load() >= 3);
+        for (long k = 0; k < 6; ++k)
+            COMPARE_FRAMES(*history.at(k), sampleFrame(k, 16));
+    }
+
+    // Readers on other threads while frames are appended, spilled, cut back and re-read: every
+    // frame read is the one appended under its index (the records cut and rewritten under a
+    // reader are read again, not reported as damaged).
+    void concurrentReadersSeeConsistentFrames() {
+        QTemporaryDir dir;
+        const std::size_t frame = frameBytes(sampleFrame(0, 8));
+        FrameHistory history(3 * frame, dir.path().toStdString());
+        std::atomic<bool> done{false};
+        std::atomic<long> checked{0}, wrong{0};
+        auto read = [&] {
+            do {
+                const long n = history.size();
+                for (long k = std::max(0L, n - 12); k < n; ++k) {
+                    const FramePtr f = history.at(k);
+                    if (!f)
+                        continue; // cut meanwhile
+                    wrong += f->index != k;
+                    ++checked;
+                }
+            } while (!done.load());
+        };
+        std::thread a(read), b(read);
+        for (long k = 0; k < 40; ++k) {
+            history.append(shared(sampleFrame(k, 8)));
+            if (k % 10 == 9) {
+                history.truncate(k - 3);
+                for (long j = k - 3; j <= k; ++j)
+                    history.append(shared(sampleFrame(j, 8)));
+            }
+        }
+        done.store(true);
+        a.join();
+        b.join();
+        QCOMPARE(wrong.load(), 0L);
+        QVERIFY(checked.load() > 0);
+        for (long k = 0; k < 40; ++k)
+            COMPARE_FRAMES(*history.at(k), sampleFrame(k, 8));
     }
 
     void appendRefusesAFrameOutOfOrder() {
