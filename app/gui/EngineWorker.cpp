@@ -1,6 +1,7 @@
 #include "EngineWorker.hpp"
 #include "Error.hpp"
 #include "io/PackingFile.hpp"
+#include "packing/Interaction.hpp"
 #include "protocols/Preset.hpp"
 #include <QMutexLocker>
 #include <cmath>
@@ -118,13 +119,42 @@ void EngineWorker::start(const Packing<long double>& initial, const QString& tit
     publish(session_->current(), true);
 }
 
+void EngineWorker::startAsItIs(const Packing<long double>& p, const QString& title) {
+    // A packing brought in from outside (a file, the generator) is shown as it is: at fixed phi,
+    // where the minimization keeps its box and, if it is in force balance, its disks. Only a
+    // packing out of balance moves, and the note says so. Any other ensemble is the user's choice.
+    SessionSettings s = settings_;
+    s.spec.ensemble = Ensemble::FixedPhi;
+    s.spec.targetPressure = 0;
+    s.spec.minimizer.tolerance = paperTolerance(Ensemble::FixedPhi);
+    s.stopAt = std::numeric_limits<double>::quiet_NaN();
+    s.direction = 1;
+    p.validate();
+    Interaction<long double> interaction;
+    Vector<long double> f;
+    interaction.forces(p, f);
+    const double balance = static_cast<double>(forceBalance(f));
+    const SessionSettings previous = settings_;
+    settings_ = s;
+    try {
+        start(p, title);
+    } catch (...) {
+        settings_ = previous;
+        throw;
+    }
+    emit settingsChanged(settings_);
+    QString note;
+    if (balance > s.spec.minimizer.tolerance)
+        note = QStringLiteral("It was not in force balance (sum |f_i| = %1, above %2): it was "
+                              "minimized at fixed phi, to %3.")
+                   .arg(balance, 0, 'g', 3)
+                   .arg(s.spec.minimizer.tolerance, 0, 'g', 3)
+                   .arg(session_->current()->gradient, 0, 'g', 3);
+    emit packingOpened(title, note);
+}
+
 void EngineWorker::loadPacking(const QString& path) {
-    guarded("Open", [&] {
-        const std::string file = path.toStdString();
-        // The file decides the precision unless the user chose one.
-        const Packing<long double> p = readPacking<long double>(file);
-        start(p, path);
-    });
+    guarded("Open", [&] { startAsItIs(readPacking<long double>(path.toStdString()), path); });
 }
 
 void EngineWorker::loadPreset(const QString& name) {
@@ -164,8 +194,8 @@ void EngineWorker::generate(const GenerateRequest& request) {
                                      .arg(g.pressure, 0, 'g', 3));
                 }).packing;
         }
-        start(p, request.crystal ? QStringLiteral("Hexagonal crystal")
-                                 : QStringLiteral("Disordered packing"));
+        startAsItIs(p, request.crystal ? QStringLiteral("Hexagonal crystal")
+                                       : QStringLiteral("Disordered packing"));
     });
     running_.store(false);
     emit busyChanged(false);

@@ -100,9 +100,13 @@ signals:
     void presetLoaded(const QString& name, const jamscope::SessionSettings& settings);
     /// The session settings changed (configure, choose, reverse, a preset, a file opened).
     void settingsChanged(const jamscope::SessionSettings& settings);
+    /// A packing from a file or the generator started a session, at fixed phi as it is; the
+    /// note says if it had to be minimized (empty if not).
+    void packingOpened(const QString& source, const QString& note);
 
 private:
     void start(const Packing<long double>& initial, const QString& title);
+    void startAsItIs(const Packing<long double>& packing, const QString& title);
     void apply(const SessionSettings& settings);
     void publish(const FramePtr& frame, bool appendToHistory);
     void record(const FramePtr& frame);

@@ -31,6 +31,10 @@
 namespace jamscope {
 
 namespace {
+QString pickPrompt() {
+    return QObject::tr("Click a disk or a contact to inspect it.");
+}
+
 QDockWidget* dock(QMainWindow* w, const QString& title, const QString& name, QWidget* content,
                   Qt::DockWidgetArea area) {
     auto* d = new QDockWidget(title, w);
@@ -48,7 +52,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setCentralWidget(view_);
 
     controls_ = new ControlPanel(this);
-    selection_ = new QLabel(tr("Click a disk or a contact to inspect it."), this);
+    selection_ = new QLabel(pickPrompt(), this);
+    selection_->setObjectName("inspector");
     selection_->setWordWrap(true);
     selection_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     status_ = new StatusPanel(this);
@@ -103,6 +108,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         Qt::QueuedConnection);
     connect(w, &EngineWorker::sessionStarted, this, &MainWindow::onSessionStarted,
             Qt::QueuedConnection);
+    connect(w, &EngineWorker::packingOpened, this, &MainWindow::onPackingOpened,
+            Qt::QueuedConnection);
     connect(w, &EngineWorker::errorOccurred, this, &MainWindow::error, Qt::QueuedConnection);
     connect(
         w, &EngineWorker::message, this,
@@ -129,6 +136,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 }
 
 MainWindow::~MainWindow() = default;
+
+QString MainWindow::guideText() const {
+    return guide_->toPlainText();
+}
+
+QString MainWindow::inspectorText() const {
+    return selection_->text();
+}
 
 void MainWindow::buildMenus() {
     auto add = [this](QMenu* menu, const QString& text, const QKeySequence& key, auto slot) {
@@ -226,7 +241,25 @@ void MainWindow::startDemo(const Demo& demo) {
                         .arg(demo.title));
 }
 
+void MainWindow::onPackingOpened(const QString& source, const QString& note) {
+    const FramePtr first = engine_.worker()->frameAt(0);
+    if (!first)
+        return;
+    QString html = tr("<h3>%1</h3><p>%2 disks, &phi; = %3, p = %4, at fixed packing fraction: "
+                      "the packing as it is.</p>")
+                       .arg(QFileInfo(source).fileName().toHtmlEscaped())
+                       .arg(first->size())
+                       .arg(first->phi, 0, 'g', 8)
+                       .arg(first->pressure, 0, 'g', 6);
+    if (!note.isEmpty())
+        html += QStringLiteral("<p><b>%1</b></p>").arg(note.toHtmlEscaped());
+    html += tr("<p>Choose the protocol, or <i>Fixed pressure</i> with a target, in the "
+               "controls.</p>");
+    guide_->setHtml(html);
+}
+
 void MainWindow::onSessionStarted(const QString& title) {
+    selection_->setText(pickPrompt());
     plots_->clear();
     events_->clear();
     timeline_->setFrameCount(0);

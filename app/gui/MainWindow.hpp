@@ -39,6 +39,9 @@ public:
     /// Errors are shown as dialogs, or (headless) collected here and printed.
     void setHeadless(bool headless) { headless_ = headless; }
     QStringList errors() const { return errors_; }
+    /// The guide's text and the inspector's (what was clicked).
+    QString guideText() const;
+    QString inspectorText() const;
 
 public slots:
     void openPreset(const QString& name);
@@ -54,6 +57,7 @@ private:
     void buildMenus();
     void onFrameReady();
     void onSessionStarted(const QString& title);
+    void onPackingOpened(const QString& source, const QString& note);
     void display(const FramePtr& frame, const FramePtr& overlay = {});
     void showEventAt(long frameBefore, long frameAfter);
     void applySettings();

@@ -7,6 +7,9 @@
 #include "PackingView.hpp"
 #include "StatusPanel.hpp"
 #include "Timeline.hpp"
+#include "generation/HexagonalCrystal.hpp"
+#include "io/PackingFile.hpp"
+#include "packing/Interaction.hpp"
 #include <QAction>
 #include <QComboBox>
 #include <QLineEdit>
@@ -27,6 +30,18 @@ QAction* action(MainWindow& w, const QString& text) {
         if (a->text() == text)
             return a;
     return nullptr;
+}
+
+// The 4 x 4 crystal at phi = 0.92 (p = 0.0125, far from the presets' 1e-4), written to path;
+// returns its pressure. With a kick, disk 0 is moved off its place first.
+double writeCrystal(const QString& path, double kick = 0) {
+    CrystalSpec c;
+    c.phi = 0.92;
+    Packing<long double> p = hexagonalCrystal<long double>(c);
+    p.positions[0] += kick;
+    writePacking(path.toStdString(), p);
+    Interaction<long double> interaction;
+    return double(virialPressure(interaction.contacts(p), p.alpha, p.box.area()));
 }
 
 } // namespace
@@ -126,6 +141,52 @@ private slots:
                  qPrintable(QString::number(w.shownFrame()->strain, 'g', 17)));
         QCOMPARE(precision->currentData().toInt(), int(Precision::Double));
         QVERIFY(w.errors().isEmpty());
+    }
+
+    // Opening a file while a preset runs at fixed pressure shows the file as it is, at fixed
+    // phi; the controls, the guide and the inspector follow (issue 11, item 8).
+    void openShowsTheFileAsItIs() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("crystal-0.92.h5");
+        const double pressure = writeCrystal(path);
+        QVERIFY(pressure > 0.01);
+        MainWindow w;
+        w.setHeadless(true);
+        w.show();
+        w.openPreset("gamma-pressure");
+        QVERIFY(waitForFrame(w, 0));
+        QVERIFY(w.shownFrame()->ensemble == Ensemble::FixedPressure);
+        w.packingView()->diskPicked(3);
+        QVERIFY(w.inspectorText().contains("Disk 3"));
+        w.openFile(path);
+        QVERIFY(QTest::qWaitFor([&] { return w.guideText().contains("crystal-0.92.h5"); }, 30000));
+        const FramePtr f = w.shownFrame();
+        QCOMPARE(f->size(), 16);
+        QVERIFY2(std::abs(f->phi - 0.92) < 1e-12, qPrintable(QString::number(f->phi, 'g', 17)));
+        QVERIFY(f->ensemble == Ensemble::FixedPhi);
+        QVERIFY2(std::abs(f->pressure - pressure) < 1e-12 * pressure,
+                 qPrintable(QString::number(f->pressure, 'g', 17)));
+        auto* ensemble = w.controls()->findChild<QComboBox*>("ensemble");
+        QVERIFY(QTest::qWaitFor(
+            [&] { return ensemble->currentData().toInt() == int(Ensemble::FixedPhi); }, 5000));
+        QVERIFY(!w.guideText().contains("Shear at fixed pressure"));
+        QVERIFY(!w.guideText().contains("force balance"));
+        QVERIFY2(!w.inspectorText().contains("Disk 3"), qPrintable(w.inspectorText()));
+        QVERIFY(w.errors().isEmpty());
+    }
+
+    // A file out of force balance is minimized (at fixed phi), and the guide says so.
+    void openSaysWhenTheFileIsMinimized() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("kicked.h5");
+        writeCrystal(path, 0.01);
+        MainWindow w;
+        w.setHeadless(true);
+        w.show();
+        w.openFile(path);
+        QVERIFY(QTest::qWaitFor([&] { return w.guideText().contains("kicked.h5"); }, 30000));
+        QVERIFY2(w.guideText().contains("not in force balance"), qPrintable(w.guideText()));
+        QVERIFY(std::abs(w.shownFrame()->phi - 0.92) < 1e-12);
     }
 
     void corruptFileKeepsThePreviousState() {
