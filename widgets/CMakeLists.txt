@@ -3,6 +3,7 @@ add_library(jamscope_widgets STATIC
   PackingGeometry.cpp
   PackingView.cpp
   EventTable.cpp
+  ModulusName.cpp
   PlotPanel.cpp
   StatusPanel.cpp
   Timeline.cpp

@@ -146,7 +146,8 @@ QVariant EventTableModel::headerData(int section, Qt::Orientation orientation, i
         case EnergyColumn:
             return tr("%1 after minus %1 before the change").arg(energySymbol_);
         case ModulusColumn:
-            return tr("%1 after minus %1 before the change").arg(modulusSymbol_);
+            return tr("%1 after minus %1 before the change").arg(modulusSymbol_) +
+                   (modulusDetails_.isEmpty() ? QString() : QStringLiteral("\n") + modulusDetails_);
         case ExcessColumn:
             return tr("displacement excess in units of <σ>");
         }
@@ -182,9 +183,11 @@ void EventTableModel::clear() {
     endResetModel();
 }
 
-void EventTableModel::setSymbols(const QString& energy, const QString& modulus) {
+void EventTableModel::setSymbols(const QString& energy, const QString& modulus,
+                                 const QString& modulusDetails) {
     energySymbol_ = energy;
     modulusSymbol_ = modulus;
+    modulusDetails_ = modulusDetails;
     emit headerDataChanged(Qt::Horizontal, EnergyColumn, ModulusColumn);
 }
 

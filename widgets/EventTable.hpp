@@ -1,8 +1,8 @@
 #pragma once
 // The contact changes of a session, one row per change: strain, type, contacts added and removed
 // (as "i–j" pairs), the jumps of the energy and of the modulus across the change, and the
-// displacement excess that classified it (core/protocols/ContactChange.hpp). Rows are tinted by type (point:
-// blue, jump: red). Selecting a row reports the event and the frames that bracket it.
+// displacement excess that classified it (core/protocols/ContactChange.hpp). Rows are tinted by
+// type (point: blue, jump: red). Selecting a row reports the event and the frames that bracket it.
 #include "protocols/ContactChange.hpp"
 #include <QAbstractTableModel>
 #include <QTableView>
@@ -43,8 +43,10 @@ public:
     const ContactChange& event(int row) const { return rows_[row].change; }
     /// The frame in which the event was reported (the first frame after it).
     long frameAfter(int row) const { return rows_[row].frame; }
-    /// The names in the headers: "ΔU"/"ΔH" and "ΔG"/"ΔB" (defaults U and G).
-    void setSymbols(const QString& energy, const QString& modulus);
+    /// The names in the headers: "ΔU"/"ΔH" and "ΔG_γ", "ΔG_η" or "ΔB" (defaults U and G), and
+    /// what the modulus is (the header's tooltip).
+    void setSymbols(const QString& energy, const QString& modulus,
+                    const QString& modulusDetails = {});
 
     /// "i–j" for each pair, separated by ", " ("—" when there is none).
     static QString pairsText(const std::vector<PairImage>& pairs);
@@ -57,6 +59,7 @@ private:
     std::vector<Row> rows_;
     QString energySymbol_ = QStringLiteral("U");
     QString modulusSymbol_ = QStringLiteral("G");
+    QString modulusDetails_;
 };
 
 class EventTable : public QTableView {

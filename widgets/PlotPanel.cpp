@@ -1,4 +1,5 @@
 #include "PlotPanel.hpp"
+#include "ModulusName.hpp"
 #include "PlotPanelStyle.hpp"
 
 #include <QChart>
@@ -189,9 +190,11 @@ void PlotPanel::applyLabels(const Frame& f) {
     strainLabel_ = strainSymbol(f.strainName);
     const bool compression = f.protocol == Protocol::Compression;
     const bool fixedPressure = f.ensemble == Ensemble::FixedPressure;
-    curveNames_[EnergyCurve] = fixedPressure ? QStringLiteral("H") : QStringLiteral("U");
-    curveNames_[StressCurve] = compression ? QStringLiteral("p") : QStringLiteral("Σ");
-    curveNames_[ModulusCurve] = compression ? QStringLiteral("B") : QStringLiteral("G");
+    const ModulusName modulus = modulusName(f.protocol, f.ensemble);
+    curveNames_[EnergyCurve] = energySymbol(f.ensemble);
+    curveNames_[StressCurve] =
+        compression ? QStringLiteral("p") : QStringLiteral("Σ_") + strainLabel_;
+    curveNames_[ModulusCurve] = modulus.symbol;
     curveNames_[ModulusAffineCurve] = curveNames_[ModulusCurve] + QStringLiteral(" affine");
     curveNames_[ContactCurve] = QStringLiteral("z − z_iso");
     for (int c = 0; c < curveCount; ++c)
@@ -199,8 +202,9 @@ void PlotPanel::applyLabels(const Frame& f) {
     const QString titles[plotCount] = {
         fixedPressure ? QStringLiteral("Enthalpy H = U + p_t A") : QStringLiteral("Energy U"),
         compression ? QStringLiteral("Pressure p") : QStringLiteral("Stress Σ"),
-        compression ? QStringLiteral("Bulk modulus B") : QStringLiteral("Modulus G"),
+        modulus.symbol + QStringLiteral(" ") + modulus.path,
         QStringLiteral("Excess coordination z − z_iso")};
+    plots_[ModulusPlot].view->setToolTip(modulus.details);
     for (int p = 0; p < plotCount; ++p) {
         plots_[p].chart->setTitle(titles[p]);
         plots_[p].x->setTitleText(strainLabel_);

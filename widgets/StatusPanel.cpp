@@ -1,4 +1,5 @@
 #include "StatusPanel.hpp"
+#include "ModulusName.hpp"
 
 #include <QLabel>
 #include <QStringList>
@@ -24,15 +25,17 @@ StatusPanel::StatusPanel(QWidget* parent) : QWidget(parent) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(6, 4, 6, 4);
     layout->setSpacing(2);
-    for (QLabel** l :
-         {&phi_, &pressure_, &contacts_, &modulus_, &force_, &precision_, &status_, &warning_}) {
+    for (QLabel** l : {&phi_, &pressure_, &contacts_, &modulus_, &modulusPath_, &force_,
+                       &precision_, &status_, &warning_, &note_}) {
         *l = new QLabel(this);
         (*l)->setTextFormat(Qt::PlainText);
         (*l)->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        (*l)->setWordWrap(true); // a narrow panel wraps, never cuts
         layout->addWidget(*l);
     }
-    warning_->setWordWrap(true);
+    modulusPath_->setStyleSheet(QStringLiteral("color: #505050;"));
     warning_->setStyleSheet(QStringLiteral("color: #b00000; font-weight: bold;"));
+    note_->setStyleSheet(QStringLiteral("color: #505050;"));
     layout->addStretch(1);
     setFrame(nullptr);
 }
@@ -44,11 +47,12 @@ void StatusPanel::setFrame(FramePtr frame) {
         pressure_->setText(tr("p = —"));
         contacts_->setText(tr("N_c = —"));
         modulus_->setText(QString());
+        modulusPath_->setText(QString());
         force_->setText(tr("force balance = —"));
         precision_->setText(tr("precision: —"));
         status_->setText(tr("minimization: —"));
-        modulus_->hide();
-        warning_->hide();
+        for (QLabel* l : {modulus_, modulusPath_, warning_, note_})
+            l->hide();
         return;
     }
     const Frame& f = *frame_;
@@ -61,40 +65,38 @@ void StatusPanel::setFrame(FramePtr frame) {
                            .arg(f.contactCount)
                            .arg(f.contactsIso)
                            .arg(QString::fromStdString(toString(f.jamming))) +
-                       (f.rattlers > 0 ? tr(" (%1 rattlers)").arg(f.rattlers) : QString()));
-    const bool compression = f.protocol == Protocol::Compression;
-    const QString g = compression ? QStringLiteral("B") : QStringLiteral("G");
-    modulus_->setText(
-        QStringLiteral("%1 = %2  (affine %3)").arg(g, num(f.modulus, 6), num(f.modulusAffine, 6)));
-    modulus_->show();
+                       (f.rattlers == 1  ? tr(" (1 rattler)")
+                        : f.rattlers > 1 ? tr(" (%1 rattlers)").arg(f.rattlers)
+                                         : QString()));
+    const ModulusName m = modulusName(f.protocol, f.ensemble);
+    modulus_->setText(QStringLiteral("%1 = %2  (affine %3)")
+                          .arg(m.symbol, num(f.modulus, 6), num(f.modulusAffine, 6)));
+    modulusPath_->setText(m.path + QStringLiteral(": ") + m.definition);
+    for (QLabel* l : {modulus_, modulusPath_}) {
+        l->setToolTip(m.details);
+        l->show();
+    }
     force_->setText(tr("force balance Σ|f| = %1").arg(num(f.gradient, 3)));
     precision_->setText(tr("precision: %1").arg(precisionName(f.precision)));
     status_->setText(tr("minimization: %1").arg(QString::fromStdString(toString(f.status))));
-    if (f.modulus < 0) {
-        QString w;
-        switch (f.protocol) {
-        case Protocol::Shear:
-            w = tr("G < 0: unstable to shear at this box shape");
-            break;
-        case Protocol::Polydispersity:
-            w = tr("G < 0: unstable to polydispersity strain at this box shape");
-            break;
-        case Protocol::Compression:
-            w = tr("B < 0: unstable to compression");
-            break;
-        }
-        warning_->setText(w);
-        warning_->show();
-    } else {
-        warning_->clear();
-        warning_->hide();
-    }
+    // A warning only for a real instability: the Hessian of the state (in the disk positions,
+    // and the box at fixed pressure) is not positive definite. A negative modulus of a stable
+    // state is a property of the path, said plainly but not as a warning.
+    const bool unjammed = f.jamming == Jamming::Unjammed;
+    warning_->setText(unjammed ? tr("Unjammed: no rigid backbone, the moduli are not defined")
+                               : tr("Unstable: the Hessian is not positive definite (a saddle, "
+                                    "not a minimum)"));
+    warning_->setVisible(!f.stable);
+    note_->setText(tr("%1 < 0 %2: %3 is concave in the strain here. The state is stable (its "
+                      "Hessian is positive definite).")
+                       .arg(m.symbol, m.path, energySymbol(f.ensemble)));
+    note_->setVisible(f.stable && f.modulus < 0);
 }
 
 QString StatusPanel::text() const {
     QStringList lines;
-    for (const QLabel* l :
-         {phi_, pressure_, contacts_, modulus_, force_, precision_, status_, warning_})
+    for (const QLabel* l : {phi_, pressure_, contacts_, modulus_, modulusPath_, force_, precision_,
+                            status_, warning_, note_})
         if (!l->isHidden() && !l->text().isEmpty())
             lines << l->text();
     return lines.join(QStringLiteral("\n"));

@@ -1,8 +1,10 @@
 #pragma once
 // The state of the current frame in a few lines: phi, the pressure (and the target pressure at
 // fixed pressure), the contact count against the isostatic count with the jamming state, the
-// protocol's modulus, the force balance reached, the arithmetic precision and the minimization
-// status, plus a warning when the modulus is negative (the state is unstable along the strain).
+// protocol's modulus named exactly (which derivative along which path, ModulusName.hpp), the force
+// balance reached, the arithmetic precision and the minimization status. A warning when the state
+// is unstable (its Hessian is not positive definite) or unjammed; a plain note when the modulus of
+// a stable state is negative.
 #include "session/Frame.hpp"
 #include <QString>
 #include <QWidget>
@@ -31,10 +33,12 @@ private:
     QLabel* pressure_;
     QLabel* contacts_;
     QLabel* modulus_;
+    QLabel* modulusPath_;
     QLabel* force_;
     QLabel* precision_;
     QLabel* status_;
     QLabel* warning_;
+    QLabel* note_;
 };
 
 } // namespace jamscope

@@ -1,6 +1,7 @@
 #include "MainWindow.hpp"
 #include "ControlPanel.hpp"
 #include "EventTable.hpp"
+#include "ModulusName.hpp"
 #include "NewPackingDialog.hpp"
 #include "PackingView.hpp"
 #include "PlotPanel.hpp"
@@ -293,6 +294,10 @@ void MainWindow::onFrameReady() {
             break; // cut meanwhile: the next frameReady brings the new frames
         if (!f)
             continue; // unreadable (the worker reported it)
+        if (i == 0) {
+            const ModulusName m = modulusName(f->protocol, f->ensemble);
+            events_->eventModel()->setSymbols(energySymbol(f->ensemble), m.symbol, m.details);
+        }
         plots_->appendFrame(f);
         appended_ = i;
         if (!f->events.empty()) {

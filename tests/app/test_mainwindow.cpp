@@ -189,6 +189,28 @@ private slots:
         QVERIFY(std::abs(w.shownFrame()->phi - 0.92) < 1e-12);
     }
 
+    // The default preset's first state has a negative modulus along the fixed-pressure path
+    // (-0.000905) and is stable: no warning, and the status names the modulus it shows
+    // (issue 11, item 9).
+    void aNegativeModulusAlongThePathIsNoWarning() {
+        MainWindow w;
+        w.setHeadless(true);
+        w.show();
+        w.openPreset("gamma-pressure");
+        QVERIFY(waitForFrame(w, 0));
+        QVERIFY(w.shownFrame()->modulus < 0 && w.shownFrame()->stable);
+        QVERIFY2(!w.status()->warningVisible(), qPrintable(w.status()->warningText()));
+        const QString text = w.status()->text();
+        QVERIFY2(text.contains("G_γ = -0.000904957") && text.contains("along the fixed-p path"),
+                 qPrintable(text));
+        QCOMPARE(
+            w.events()->eventModel()->headerData(EventTableModel::ModulusColumn, Qt::Horizontal),
+            QVariant(QString("ΔG_γ")));
+        QCOMPARE(
+            w.events()->eventModel()->headerData(EventTableModel::EnergyColumn, Qt::Horizontal),
+            QVariant(QString("ΔH")));
+    }
+
     void corruptFileKeepsThePreviousState() {
         MainWindow w;
         w.setHeadless(true);

@@ -2,13 +2,13 @@
 // run: the hexagonal crystal under polydispersity strain at fixed phi (48 contacts against 31
 // isostatic, a few point changes up to eta = 0.05).
 #include "EventTable.hpp"
-#include "session/Frame.hpp"
-#include "generation/HexagonalCrystal.hpp"
 #include "PlotPanel.hpp"
 #include "PlotPanelStyle.hpp"
 #include "StatusPanel.hpp"
-#include "protocols/StrainRun.hpp"
 #include "Timeline.hpp"
+#include "generation/HexagonalCrystal.hpp"
+#include "protocols/StrainRun.hpp"
+#include "session/Frame.hpp"
 
 #include <QChart>
 #include <QChartView>
@@ -160,8 +160,9 @@ private slots:
             QVERIFY(y <= std::max(a.modulus, b.modulus) + 1e-15);
         }
         QCOMPARE(panel.curveName(PlotPanel::EnergyCurve), QString("U"));
-        QCOMPARE(panel.curveName(PlotPanel::StressCurve), QString("Σ"));
-        QCOMPARE(panel.curveName(PlotPanel::ModulusCurve), QString("G"));
+        QCOMPARE(panel.curveName(PlotPanel::StressCurve), QString("Σ_η"));
+        QCOMPARE(panel.curveName(PlotPanel::ModulusCurve), QString("G_η"));
+        QCOMPARE(panel.chart(PlotPanel::ModulusPlot)->title(), QString("G_η at fixed φ"));
         QCOMPARE(panel.axisY(PlotPanel::ContactPlot)->titleText(), QString("z − z_iso"));
     }
 
@@ -181,7 +182,11 @@ private slots:
         panel.setFrames({std::make_shared<const Frame>(f)});
         QCOMPARE(panel.axisX(PlotPanel::EnergyPlot)->titleText(), QString("γ"));
         QCOMPARE(panel.curveName(PlotPanel::EnergyCurve), QString("H"));
-        QCOMPARE(panel.curveName(PlotPanel::ModulusCurve), QString("G"));
+        QCOMPARE(panel.curveName(PlotPanel::ModulusCurve), QString("G_γ"));
+        // Named exactly: the second derivative of H along the fixed-pressure path.
+        QCOMPARE(panel.chart(PlotPanel::ModulusPlot)->title(),
+                 QString("G_γ along the fixed-p path"));
+        QVERIFY(panel.chartView(PlotPanel::ModulusPlot)->toolTip().contains("(1/A) d²H/dγ²"));
     }
 
     void jumpMarkersAreRed() {
@@ -332,7 +337,7 @@ private slots:
             QVERIFY(!panel.chart(PlotPanel::Plot(p))->legend()->markers(c)[0]->isVisible());
         }
         const QString text = panel.hoverText(PlotPanel::ModulusCurve, QPointF(0.0125, 0.0678));
-        QVERIFY2(text.contains("η = 0.0125") && text.contains("G = 0.0678"), qPrintable(text));
+        QVERIFY2(text.contains("η = 0.0125") && text.contains("G_η = 0.0678"), qPrintable(text));
         // U is drawn as U - U0; hovering shows both, and the title gives U0.
         const double u0 = s_.frames[0]->energy;
         const QString energy = panel.hoverText(PlotPanel::EnergyCurve, QPointF(0.01, 2e-9));
@@ -574,16 +579,40 @@ private slots:
         QVERIFY2(text.contains("force balance"), qPrintable(text));
         QVERIFY(!text.contains("p_t"));
         QVERIFY(!panel.warningVisible());
-        QVERIFY(!text.contains("G < 0"));
+        // The modulus is named exactly: which derivative, along which path (issue 11, item 9).
+        QVERIFY2(text.contains("G_η = ") && text.contains("at fixed φ: (1/A) d²U/dη²"),
+                 qPrintable(text));
 
+        // A negative modulus of a stable state is a plain note, not a warning.
+        Frame negative = *s_.frames[0];
+        negative.modulus = -0.1;
+        negative.stable = true;
+        panel.setFrame(std::make_shared<const Frame>(negative));
+        QVERIFY(!panel.warningVisible());
+        QVERIFY2(panel.text().contains("G_η < 0 at fixed φ") && panel.text().contains("stable"),
+                 qPrintable(panel.text()));
+        QVERIFY(!panel.text().contains("unstable"));
+        // The warning is for a Hessian that is not positive definite, whatever the modulus.
         Frame unstable = *s_.frames[0];
-        unstable.modulus = -0.1;
+        unstable.stable = false;
         panel.setFrame(std::make_shared<const Frame>(unstable));
         QVERIFY(panel.warningVisible());
-        QVERIFY2(panel.text().contains("G < 0: unstable"), qPrintable(panel.text()));
-        unstable.protocol = Protocol::Shear;
+        QCOMPARE(
+            panel.warningText(),
+            QString("Unstable: the Hessian is not positive definite (a saddle, not a minimum)"));
+        unstable.jamming = Jamming::Unjammed;
         panel.setFrame(std::make_shared<const Frame>(unstable));
-        QVERIFY(panel.warningText() == "G < 0: unstable to shear at this box shape");
+        QVERIFY(panel.warningText().startsWith("Unjammed"));
+        // Shear along the fixed-pressure path, one rattler.
+        Frame shear = *s_.frames[0];
+        shear.protocol = Protocol::Shear;
+        shear.ensemble = Ensemble::FixedPressure;
+        shear.rattlers = 1;
+        panel.setFrame(std::make_shared<const Frame>(shear));
+        QVERIFY2(panel.text().contains("G_γ = ") &&
+                     panel.text().contains("along the fixed-p path: (1/A) d²H/dγ²") &&
+                     panel.text().contains("(1 rattler)"),
+                 qPrintable(panel.text()));
 
         Frame pressure = *s_.frames[0];
         pressure.ensemble = Ensemble::FixedPressure;
