@@ -185,6 +185,8 @@ void EventTableModel::clear() {
 
 void EventTableModel::setSymbols(const QString& energy, const QString& modulus,
                                  const QString& modulusDetails) {
+    if (energy == energySymbol_ && modulus == modulusSymbol_ && modulusDetails == modulusDetails_)
+        return;
     energySymbol_ = energy;
     modulusSymbol_ = modulus;
     modulusDetails_ = modulusDetails;

@@ -78,6 +78,7 @@ constexpr Rgb kAdded{0, 170, 60};
 constexpr Rgb kRemoved{230, 20, 20};
 constexpr Rgb kOverlay{110, 40, 170};
 constexpr Rgb kArrow{20, 90, 220};
+constexpr Rgb kHighlight{230, 0, 160}; ///< the ring around the disks picked
 constexpr double kImageLightening = 0.6;
 constexpr double kContactMaxWidth = 0.15;  ///< at the largest force
 constexpr double kContactMinWidth = 0.03;  ///< floor of the width, and rattler contacts
@@ -571,6 +572,8 @@ struct PackingView::Impl {
 
     std::unique_ptr<DiskLayer> disks;
     std::unique_ptr<Layer> cellOutline, added, removed, overlayDisks, overlayContacts, arrows;
+    std::unique_ptr<Layer> highlight;
+    std::vector<int> highlighted; ///< the disks ringed (picked)
     // The contact network: quads of the contact's width, or one-pixel lines for contacts drawn
     // narrower than kContactLinePixels (what a quad that thin rasterizes to anyway, at half the
     // primitives: under llvmpipe a thin quad costs its two triangles over its whole length).
@@ -612,6 +615,7 @@ struct PackingView::Impl {
     void rebuildArrows();
     void rebuildChanges();
     void rebuildOverlay();
+    void rebuildHighlight();
     void updateImages();
     void updateColorBar(double lo, double hi, const std::vector<int>& categories);
 
@@ -678,6 +682,9 @@ PackingView::Impl::Impl(PackingView* owner) : q(owner) {
     arrows = std::make_unique<Layer>(
         renderer, 6, std::vector<std::vector<int>>{{0, 1, 2}, {3, 4, 5}}, false, 0.6);
     arrows->setColor(kArrow);
+    highlight = std::make_unique<Layer>(renderer, 2, linePattern, true, 0.7);
+    highlight->setColor(kHighlight);
+    highlight->setLineWidth(3);
 
     colorBar->SetLookupTable(lut);
     colorBar->SetOrientationToVertical();
@@ -701,9 +708,10 @@ void PackingView::Impl::rebuildAll() {
     if (!frame || frame->size() == 0) {
         disks->resize(0);
         disks->commitGeometry();
-        for (Layer* l : {cellOutline.get(), contacts.get(), contactLines.get(),
-                         rattlerContacts.get(), rattlerContactLines.get(), added.get(),
-                         removed.get(), overlayDisks.get(), overlayContacts.get(), arrows.get()}) {
+        for (Layer* l :
+             {cellOutline.get(), contacts.get(), contactLines.get(), rattlerContacts.get(),
+              rattlerContactLines.get(), added.get(), removed.get(), overlayDisks.get(),
+              overlayContacts.get(), arrows.get(), highlight.get()}) {
             l->resize(0);
             l->commit();
         }
@@ -727,6 +735,7 @@ void PackingView::Impl::rebuildAll() {
     rebuildArrows();
     rebuildChanges();
     rebuildOverlay();
+    rebuildHighlight();
     updateImages();
 }
 
@@ -1086,6 +1095,26 @@ void PackingView::Impl::rebuildOverlay() {
     overlayContacts->commit();
 }
 
+void PackingView::Impl::rebuildHighlight() {
+    // A full circle just outside each picked disk's outline, where that disk is drawn.
+    constexpr int sides = packing::circleSides;
+    std::vector<int> shown;
+    for (const int i : highlighted)
+        if (frame && i >= 0 && i < frame->size())
+            shown.push_back(i);
+    highlight->resize(static_cast<int>(shown.size()) * sides);
+    float* p = highlight->points();
+    for (const int i : shown) {
+        const double r = frame->diameter[i] / 2 + 2 * worldPerPixel();
+        for (int k = 0; k < sides; ++k) {
+            const int next = (k + 1) % sides;
+            p = put(p, wrapped[i].x + r * rimCos[k], wrapped[i].y + r * rimSin[k]);
+            p = put(p, wrapped[i].x + r * rimCos[next], wrapped[i].y + r * rimSin[next]);
+        }
+    }
+    highlight->commit();
+}
+
 void PackingView::Impl::updateImages() {
     const bool show = showImages && frame && frame->size() > 0;
     disks->showImages(show, cell);
@@ -1205,6 +1234,24 @@ void PackingView::setOverlay(FramePtr other) {
 
 FramePtr PackingView::overlay() const {
     return d->overlay;
+}
+
+void PackingView::setHighlight(std::vector<int> disks) {
+    d->highlighted = std::move(disks);
+    if (d->frame)
+        d->rebuildHighlight();
+    update();
+}
+
+int PackingView::drawnHighlights() const {
+    int n = 0;
+    for (const int i : d->highlighted)
+        n += d->frame && i >= 0 && i < d->frame->size();
+    return n;
+}
+
+QColor PackingView::highlightColor() {
+    return toQColor(kHighlight);
 }
 
 void PackingView::setColoring(DiskColoring coloring) {

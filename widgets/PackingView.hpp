@@ -24,6 +24,7 @@
 #include <QString>
 #include <memory>
 #include <utility>
+#include <vector>
 
 namespace jamscope {
 
@@ -49,6 +50,9 @@ public:
     /// A second state drawn as dashed disk outlines and dashed contacts (nullptr: none).
     void setOverlay(FramePtr other);
     FramePtr overlay() const;
+
+    /// Rings these disks (the ones picked), in this and every later frame; empty: none.
+    void setHighlight(std::vector<int> disks);
 
     void setColoring(DiskColoring coloring);
     DiskColoring coloring() const;
@@ -102,6 +106,7 @@ public:
     int drawnOverlayDisks() const;
     int drawnOverlayContacts() const;
     int drawnImageCopies() const; ///< 8 when periodic images are drawn, else 0
+    int drawnHighlights() const;  ///< disks ringed
     bool colorBarVisible() const;
     /// Colours of the disks under Uniform colouring, of rattlers, of the disk outlines, and of
     /// the background (for image checks).
@@ -109,6 +114,7 @@ public:
     static QColor rattlerColor();
     static QColor outlineColor();
     static QColor backgroundColor();
+    static QColor highlightColor();
 
     // ---- timing (for benchmarks) ---------------------------------------------------------------
     // To time a frame end to end: setFrame(), update(), then wait for frameSwapped() (repaint()

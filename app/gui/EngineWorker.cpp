@@ -4,8 +4,10 @@
 #include "packing/Interaction.hpp"
 #include "protocols/Preset.hpp"
 #include <QMutexLocker>
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 #include <utility>
 
 namespace jamscope {
@@ -17,6 +19,7 @@ void ControlChoices::applyTo(SessionSettings& s) const {
     s.spec.minimizer.tolerance = paperTolerance(s.spec.ensemble);
     s.step = step;
     s.adaptive = adaptive;
+    s.stopAt = stopAt;
     s.motion = motion;
     s.precision = precision;
 }
@@ -189,9 +192,7 @@ void EngineWorker::generate(const GenerateRequest& request) {
             JammingSpec spec = request.jamming;
             spec.minimizer.cancel = &pause_;
             p = generateJammed<long double>(spec, [this](const JammingProgress& g) {
-                    emit message(QStringLiteral("Compressing: phi = %1, p = %2")
-                                     .arg(g.phi, 0, 'f', 5)
-                                     .arg(g.pressure, 0, 'g', 3));
+                    emit generationProgress(g.phi, g.pressure);
                 }).packing;
         }
         startAsItIs(p, request.crystal ? QStringLiteral("Hexagonal crystal")
@@ -247,6 +248,20 @@ void EngineWorker::step() {
     });
 }
 
+void EngineWorker::pace(std::chrono::steady_clock::time_point& last) const {
+    using Clock = std::chrono::steady_clock;
+    const double rate = speedLimit_.load();
+    if (rate > 0) {
+        const Clock::time_point due = last + std::chrono::duration_cast<Clock::duration>(
+                                                 std::chrono::duration<double>(1 / rate));
+        // In short sleeps, so that Pause (or a faster setting) is seen at once.
+        while (!pause_.load() && Clock::now() < due && speedLimit_.load() == rate)
+            std::this_thread::sleep_for(
+                std::min<Clock::duration>(due - Clock::now(), std::chrono::milliseconds(10)));
+    }
+    last = Clock::now();
+}
+
 void EngineWorker::run(double target) {
     if (!session_)
         return;
@@ -254,14 +269,25 @@ void EngineWorker::run(double target) {
     pause_.store(false);
     emit busyChanged(true);
     guarded("Run", [&] {
-        const double end =
-            std::isfinite(target) ? target : session_->strain() + settings_.direction * 1e6;
-        const std::string why =
-            session_->advance(end, &pause_, [this](const FramePtr& f) { publish(f, true); });
+        const double q = session_->strain();
+        const double stop = settings_.stopAt;
+        const bool toStop =
+            !std::isfinite(target) && std::isfinite(stop) &&
+            settings_.direction * (stop - q) > 1e-12 * std::max(1.0, std::abs(stop));
+        const double end = std::isfinite(target) ? target
+                           : toStop              ? stop
+                                                 : q + settings_.direction * 1e6;
+        auto last = std::chrono::steady_clock::now();
+        const std::string why = session_->advance(end, &pause_, [&](const FramePtr& f) {
+            publish(f, true);
+            pace(last);
+        });
         if (why == "cancelled")
             emit message(QStringLiteral("Paused"));
         else if (!why.empty())
             emit errorOccurred(QStringLiteral("Run stopped: %1").arg(QString::fromStdString(why)));
+        else if (toStop)
+            emit reachedStop(session_->strain());
     });
     running_.store(false);
     emit busyChanged(false);

@@ -18,6 +18,8 @@
 #include <QObject>
 #include <QString>
 #include <atomic>
+#include <chrono>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -32,6 +34,7 @@ struct ControlChoices {
     double targetPressure = 1e-4; ///< used at fixed pressure only
     double step = 1e-4;
     bool adaptive = false;
+    double stopAt = std::numeric_limits<double>::quiet_NaN(); ///< where a Run stops (NaN: none)
     bool motion = true;
     Precision precision = Precision::LongDouble;
     /// Into these settings: isotropic compression is at fixed phi, and the tolerance is the
@@ -56,6 +59,10 @@ public:
     /// accepted state stays.
     void pause() { pause_.store(true); }
     bool running() const { return running_.load(); }
+    /// Thread-safe: at most this many steps a second during a Run (0: as fast as it computes),
+    /// taking effect at the next step.
+    void setSpeedLimit(double stepsPerSecond) { speedLimit_.store(stepsPerSecond); }
+    double speedLimit() const { return speedLimit_.load(); }
     /// Thread-safe: the newest frame; re-arms frameReady().
     FramePtr takeLatestFrame();
     /// Thread-safe: the lowest index from which a step back cut the history since the last call
@@ -81,7 +88,8 @@ public slots:
     /// Merges the control panel's choices into the session settings.
     void choose(const jamscope::ControlChoices& choices);
     void step();
-    /// Steps until paused, or until `target` if it is finite.
+    /// Steps until `target` if it is finite; else to the settings' stopAt if it lies ahead in
+    /// the current direction, else until paused.
     void run(double target);
     void stepBack();
     void reverse();
@@ -92,6 +100,10 @@ public slots:
 signals:
     void frameReady();
     void busyChanged(bool busy);
+    /// The generator's progress during New packing.
+    void generationProgress(double phi, double pressure);
+    /// A Run stopped at the settings' stopAt.
+    void reachedStop(double strain);
     void message(const QString& text);
     void errorOccurred(const QString& text);
     /// A new session started (loaded, generated, preset, reset): the frame history restarts.
@@ -116,7 +128,11 @@ private:
 
     std::unique_ptr<Session> session_;
     SessionSettings settings_; ///< the one copy of the session settings
+    /// Waits until a Run at the speed limit may take its next step (from `last`), or a pause.
+    void pace(std::chrono::steady_clock::time_point& last) const;
+
     std::atomic<bool> pause_{false};
+    std::atomic<double> speedLimit_{0};
     std::atomic<bool> running_{false};
     std::atomic<bool> framePending_{false};
     mutable QMutex mutex_; ///< guards latest_ and historyCut_; history_ has its own lock

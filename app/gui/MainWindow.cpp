@@ -1,16 +1,20 @@
 #include "MainWindow.hpp"
 #include "ControlPanel.hpp"
 #include "EventTable.hpp"
+#include "HelpMenu.hpp"
+#include "Inspector.hpp"
 #include "ModulusName.hpp"
 #include "NewPackingDialog.hpp"
 #include "PackingView.hpp"
 #include "PlotPanel.hpp"
+#include "PlotPanelStyle.hpp"
 #include "StatusPanel.hpp"
 #include "Timeline.hpp"
 #include "protocols/Preset.hpp"
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QFileDialog>
@@ -20,6 +24,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QProgressDialog>
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
@@ -32,10 +37,6 @@
 namespace jamscope {
 
 namespace {
-QString pickPrompt() {
-    return QObject::tr("Click a disk or a contact to inspect it.");
-}
-
 QDockWidget* dock(QMainWindow* w, const QString& title, const QString& name, QWidget* content,
                   Qt::DockWidgetArea area) {
     auto* d = new QDockWidget(title, w);
@@ -53,16 +54,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setCentralWidget(view_);
 
     controls_ = new ControlPanel(this);
-    selection_ = new QLabel(pickPrompt(), this);
-    selection_->setObjectName("inspector");
-    selection_->setWordWrap(true);
-    selection_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    inspector_ = new Inspector(this);
     status_ = new StatusPanel(this);
     auto* left = new QWidget(this);
     auto* leftLayout = new QVBoxLayout(left);
     leftLayout->addWidget(controls_);
     leftLayout->addWidget(status_);
-    leftLayout->addWidget(selection_);
+    leftLayout->addWidget(inspector_);
     leftLayout->addStretch(1);
     QDockWidget* controlsDock =
         dock(this, tr("Controls"), "controls", left, Qt::LeftDockWidgetArea);
@@ -88,7 +86,28 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     statusBar()->showMessage(tr("Ready"));
 
     buildMenus();
+    connectEngine();
+    connect(controls_, &ControlPanel::settingsChanged, this, &MainWindow::applySettings);
+    connect(controls_, &ControlPanel::displayChanged, this, &MainWindow::applyDisplay);
+    connect(timeline_, &Timeline::scrubbed, this, [this](long index) {
+        following_ = index >= engine_.worker()->frameCount() - 1;
+        display(engine_.worker()->frameAt(index));
+    });
+    connect(events_, &EventTable::eventSelected, this,
+            [this](int, long before, long after) { showEventAt(before, after); });
+    connect(view_, &PackingView::diskPicked, inspector_, &Inspector::pickDisk);
+    connect(view_, &PackingView::contactPicked, this, &MainWindow::inspectContact);
+    connect(inspector_, &Inspector::pickChanged, this,
+            [this] { view_->setHighlight(inspector_->pickedDisks()); });
 
+    QSettings settings;
+    restoreGeometry(settings.value("window/geometry").toByteArray());
+    restoreState(settings.value("window/state").toByteArray());
+    applySettings();
+    applyDisplay();
+}
+
+void MainWindow::connectEngine() {
     EngineWorker* w = engine_.worker();
     // At most one update per display refresh: a fast engine (hundreds of steps a second at small
     // N) would otherwise keep the GUI thread, and the rasterizer behind it, busy on frames nobody
@@ -109,6 +128,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         Qt::QueuedConnection);
     connect(w, &EngineWorker::sessionStarted, this, &MainWindow::onSessionStarted,
             Qt::QueuedConnection);
+    connect(
+        w, &EngineWorker::presetLoaded, this, [this](const QString& name) { onPresetLoaded(name); },
+        Qt::QueuedConnection);
     connect(w, &EngineWorker::packingOpened, this, &MainWindow::onPackingOpened,
             Qt::QueuedConnection);
     connect(w, &EngineWorker::errorOccurred, this, &MainWindow::error, Qt::QueuedConnection);
@@ -117,23 +139,37 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         [this](const QString& m) { statusBar()->showMessage(m, 5000); }, Qt::QueuedConnection);
     connect(
         w, &EngineWorker::settingsChanged, this,
-        [this](const SessionSettings& s) { controls_->setSettings(s); }, Qt::QueuedConnection);
-    connect(controls_, &ControlPanel::settingsChanged, this, &MainWindow::applySettings);
-    connect(controls_, &ControlPanel::displayChanged, this, &MainWindow::applyDisplay);
-    connect(timeline_, &Timeline::scrubbed, this, [this](long index) {
-        following_ = index >= engine_.worker()->frameCount() - 1;
-        display(engine_.worker()->frameAt(index));
-    });
-    connect(events_, &EventTable::eventSelected, this,
-            [this](int, long before, long after) { showEventAt(before, after); });
-    connect(view_, &PackingView::diskPicked, this, &MainWindow::inspectDisk);
-    connect(view_, &PackingView::contactPicked, this, &MainWindow::inspectContact);
-
-    QSettings settings;
-    restoreGeometry(settings.value("window/geometry").toByteArray());
-    restoreState(settings.value("window/state").toByteArray());
-    applySettings();
-    applyDisplay();
+        [this](const SessionSettings& s) {
+            controls_->setSettings(s);
+            updateReadout();
+        },
+        Qt::QueuedConnection);
+    connect(
+        w, &EngineWorker::reachedStop, this,
+        [this](double q) {
+            statusBar()->showMessage(
+                tr("Run reached %1 = %2, where it stops; Run again to go on "
+                   "past it")
+                    .arg(shown_ ? strainSymbol(shown_->strainName) : QStringLiteral("the strain"))
+                    .arg(q, 0, 'g', 10));
+        },
+        Qt::QueuedConnection);
+    connect(
+        w, &EngineWorker::generationProgress, this,
+        [this](double phi, double p) {
+            if (progress_)
+                progress_->setLabelText(tr("Compressing from φ = 0.1: φ = %1, p = %2")
+                                            .arg(phi, 0, 'f', 5)
+                                            .arg(p, 0, 'g', 3));
+        },
+        Qt::QueuedConnection);
+    connect(
+        w, &EngineWorker::busyChanged, this,
+        [this](bool busy) {
+            if (!busy && progress_)
+                progress_->close();
+        },
+        Qt::QueuedConnection);
 }
 
 MainWindow::~MainWindow() = default;
@@ -143,7 +179,19 @@ QString MainWindow::guideText() const {
 }
 
 QString MainWindow::inspectorText() const {
-    return selection_->text();
+    return inspector_->text();
+}
+
+QString MainWindow::readoutText() const {
+    return readout_->text();
+}
+
+QProgressDialog* MainWindow::generationProgress() const {
+    return progress_;
+}
+
+QList<double> MainWindow::speedChoices() {
+    return {0, 50, 20, 10, 5, 2, 1};
 }
 
 void MainWindow::buildMenus() {
@@ -183,19 +231,7 @@ void MainWindow::buildMenus() {
     file->addSeparator();
     add(file, tr("&Quit"), QKeySequence::Quit, [this] { close(); });
 
-    QMenu* run = menuBar()->addMenu(tr("&Run"));
-    QToolBar* bar = addToolBar(tr("Run"));
-    bar->setObjectName("runbar");
-    const auto both = [&](const QString& text, const QKeySequence& key, auto slot) {
-        QAction* a = add(run, text, key, slot);
-        bar->addAction(a);
-    };
-    both(tr("Step"), QKeySequence(Qt::Key_Right), [this] { engine_.step(); });
-    both(tr("Run"), QKeySequence(Qt::Key_R), [this] { engine_.run(); });
-    both(tr("Pause"), QKeySequence(Qt::Key_Space), [this] { engine_.pause(); });
-    both(tr("Step back"), QKeySequence(Qt::Key_Left), [this] { engine_.stepBack(); });
-    both(tr("Reverse"), QKeySequence(Qt::Key_V), [this] { engine_.reverse(); });
-    both(tr("Reset"), QKeySequence(tr("Ctrl+R")), [this] { engine_.reset(); });
+    buildRunBar(menuBar()->addMenu(tr("&Run")));
 
     QMenu* presets = menuBar()->addMenu(tr("&Presets"));
     for (const auto& name : presetNames()) {
@@ -210,13 +246,75 @@ void MainWindow::buildMenus() {
         QAction* a = demos->addAction(d.title);
         connect(a, &QAction::triggered, this, [this, d] { startDemo(d); });
     }
+    // Every dock and the toolbar can be closed; here they come back.
     QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
     add(viewMenu, tr("&Fit"), QKeySequence(Qt::Key_F), [this] { view_->fitView(); });
+    viewMenu->addSeparator();
+    for (QDockWidget* d : findChildren<QDockWidget*>())
+        viewMenu->addAction(d->toggleViewAction());
+    for (QToolBar* t : findChildren<QToolBar*>())
+        viewMenu->addAction(t->toggleViewAction());
+    addHelpMenu(this);
+}
+
+void MainWindow::buildRunBar(QMenu* run) {
+    QToolBar* bar = addToolBar(tr("Run toolbar"));
+    bar->setObjectName("runbar");
+    const auto both = [&](const QString& text, const QKeySequence& key, auto slot) {
+        QAction* a = run->addAction(text);
+        a->setShortcut(key);
+        connect(a, &QAction::triggered, this, slot);
+        bar->addAction(a);
+    };
+    both(tr("Step"), QKeySequence(Qt::Key_Right), [this] { engine_.step(); });
+    both(tr("Run"), QKeySequence(Qt::Key_R), [this] { engine_.run(); });
+    both(tr("Pause"), QKeySequence(Qt::Key_Space), [this] { engine_.pause(); });
+    both(tr("Step back"), QKeySequence(Qt::Key_Left), [this] { engine_.stepBack(); });
+    both(tr("Reverse"), QKeySequence(Qt::Key_V), [this] { engine_.reverse(); });
+    both(tr("Reset"), QKeySequence(tr("Ctrl+R")), [this] { engine_.reset(); });
+    bar->addSeparator();
+    speed_ = new QComboBox(bar);
+    speed_->setObjectName("speed");
+    speed_->setToolTip(tr("The most steps a second a Run takes"));
+    for (const double v : speedChoices())
+        speed_->addItem(v > 0 ? tr("%1 steps/s").arg(v) : tr("full speed"), v);
+    connect(speed_, &QComboBox::currentIndexChanged, this,
+            [this] { engine_.worker()->setSpeedLimit(speed_->currentData().toDouble()); });
+    bar->addWidget(speed_);
+    bar->addSeparator();
+    readout_ = new QLabel(bar);
+    readout_->setObjectName("readout");
+    readout_->setToolTip(tr("The strain shown, the direction of Step and Run (Reverse flips "
+                            "it), and where a Run stops"));
+    bar->addWidget(readout_);
+    updateReadout();
+}
+
+void MainWindow::updateReadout() {
+    if (!readout_)
+        return;
+    const SessionSettings& s = controls_->shownSettings();
+    const QString q =
+        shown_ ? strainSymbol(shown_->strainName) : strainSymbol(strainName(s.spec.protocol));
+    QString text = shown_ ? QStringLiteral("%1 = %2").arg(q).arg(shown_->strain, 0, 'g', 8)
+                          : QStringLiteral("%1 = —").arg(q);
+    text += s.direction > 0 ? tr("   → forward") : tr("   ← backward");
+    const bool ahead =
+        shown_ && std::isfinite(s.stopAt) && s.direction * (s.stopAt - shown_->strain) > 0;
+    text += ahead ? tr(";  Run stops at %1 = %2").arg(q).arg(s.stopAt, 0, 'g', 8)
+                  : tr(";  Run goes on until paused");
+    readout_->setText(text);
 }
 
 void MainWindow::openPreset(const QString& name) {
+    // The engine reads the preset and reports an error once; the guide follows its success.
     demo_.reset();
     engine_.loadPreset(name);
+}
+
+void MainWindow::onPresetLoaded(const QString& name) {
+    if (demo_)
+        return; // the demo's guide
     try {
         const Preset p = loadPreset(name.toStdString());
         guide_->setHtml(QStringLiteral("<h3>%1</h3><p>%2</p><p><i>Paper figure: %3</i></p>")
@@ -260,7 +358,7 @@ void MainWindow::onPackingOpened(const QString& source, const QString& note) {
 }
 
 void MainWindow::onSessionStarted(const QString& title) {
-    selection_->setText(pickPrompt());
+    inspector_->clearPick();
     plots_->clear();
     events_->clear();
     timeline_->setFrameCount(0);
@@ -294,10 +392,8 @@ void MainWindow::onFrameReady() {
             break; // cut meanwhile: the next frameReady brings the new frames
         if (!f)
             continue; // unreadable (the worker reported it)
-        if (i == 0) {
-            const ModulusName m = modulusName(f->protocol, f->ensemble);
-            events_->eventModel()->setSymbols(energySymbol(f->ensemble), m.symbol, m.details);
-        }
+        const ModulusName m = modulusName(f->protocol, f->ensemble);
+        events_->eventModel()->setSymbols(energySymbol(f->ensemble), m.symbol, m.details);
         plots_->appendFrame(f);
         appended_ = i;
         if (!f->events.empty()) {
@@ -333,7 +429,9 @@ void MainWindow::display(const FramePtr& frame, const FramePtr& overlay) {
     view_->setFrame(frame);
     view_->setOverlay(overlay);
     status_->setFrame(frame);
+    inspector_->setFrame(frame);
     plots_->setCurrentStrain(frame->strain);
+    updateReadout();
 }
 
 void MainWindow::showEventAt(long before, long after) {
@@ -367,7 +465,22 @@ void MainWindow::error(const QString& text) {
 void MainWindow::newPacking() {
     NewPackingDialog dialog(this);
     if (dialog.exec() == QDialog::Accepted)
-        engine_.generate(dialog.request());
+        startGeneration(dialog.request());
+}
+
+void MainWindow::startGeneration(const GenerateRequest& request) {
+    if (progress_)
+        return; // one at a time
+    progress_ = new QProgressDialog(tr("Starting..."), tr("Cancel"), 0, 0, this);
+    progress_->setObjectName("generationProgress");
+    progress_->setWindowTitle(tr("New packing"));
+    progress_->setWindowModality(Qt::WindowModal);
+    progress_->setMinimumDuration(0);
+    progress_->setAttribute(Qt::WA_DeleteOnClose);
+    // Cancel stops the generator within one minimization step; the session before it stays.
+    connect(progress_, &QProgressDialog::canceled, this, [this] { engine_.pause(); });
+    progress_->show();
+    engine_.generate(request);
 }
 
 void MainWindow::exportPlots() {
@@ -385,44 +498,9 @@ void MainWindow::exportPlots() {
         error(tr("Could not export the plots to %1").arg(path));
 }
 
-void MainWindow::inspectDisk(int i) {
-    if (!shown_ || i < 0 || i >= shown_->size())
-        return;
-    QStringList touching;
-    double forces = 0;
-    for (const auto& c : shown_->contacts)
-        if (c.i == i || c.j == i) {
-            touching << QString::number(c.i == i ? c.j : c.i);
-            forces += c.force;
-        }
-    selection_->setText(tr("<b>Disk %1</b>%2<br>diameter %3 (delta %4)<br>position (%5, %6)<br>"
-                           "%7 contacts: %8<br>sum of contact forces %9<br>pressure %10")
-                            .arg(i)
-                            .arg(shown_->rattler[i] ? tr(" (rattler)") : QString())
-                            .arg(shown_->diameter[i], 0, 'g', 8)
-                            .arg(shown_->delta[i], 0, 'g', 6)
-                            .arg(shown_->x[i], 0, 'g', 8)
-                            .arg(shown_->y[i], 0, 'g', 8)
-                            .arg(shown_->contactNumber[i])
-                            .arg(touching.join(", "))
-                            .arg(forces, 0, 'g', 6)
-                            .arg(shown_->diskPressure[i], 0, 'g', 6));
-}
-
 void MainWindow::inspectContact(int k) {
-    if (!shown_ || k < 0 || k >= static_cast<int>(shown_->contacts.size()))
-        return;
-    const FrameContact& c = shown_->contacts[k];
-    selection_->setText(tr("<b>Contact %1-%2</b> (image %3, %4)%5<br>force %6<br>overlap "
-                           "1 - r/sigma = %7<br>distance %8")
-                            .arg(c.i)
-                            .arg(c.j)
-                            .arg(c.n1)
-                            .arg(c.n2)
-                            .arg(c.backbone ? QString() : tr(" (rattler)"))
-                            .arg(c.force, 0, 'g', 8)
-                            .arg(c.overlap, 0, 'g', 8)
-                            .arg(std::hypot(c.dx, c.dy), 0, 'g', 10));
+    if (shown_ && k >= 0 && k < static_cast<int>(shown_->contacts.size()))
+        inspector_->pickContact(shown_->contacts[k]);
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

@@ -6,16 +6,20 @@
 #include "Engine.hpp"
 #include <QElapsedTimer>
 #include <QMainWindow>
+#include <QPointer>
 #include <QTimer>
 #include <optional>
 
-class QTextBrowser;
+class QComboBox;
 class QLabel;
+class QProgressDialog;
+class QTextBrowser;
 
 namespace jamscope {
 
 class ControlPanel;
 class EventTable;
+class Inspector;
 class PackingView;
 class PlotPanel;
 class StatusPanel;
@@ -39,14 +43,24 @@ public:
     /// Errors are shown as dialogs, or (headless) collected here and printed.
     void setHeadless(bool headless) { headless_ = headless; }
     QStringList errors() const { return errors_; }
-    /// The guide's text and the inspector's (what was clicked).
+    /// The guide's text, the inspector's (what was clicked), and the read-out of the strain,
+    /// the direction and where a Run stops.
     QString guideText() const;
     QString inspectorText() const;
+    QString readoutText() const;
+    /// The progress dialog of New packing while it is open (else null).
+    QProgressDialog* generationProgress() const;
+
+    /// The speed limits offered for a Run, in steps a second (0: as fast as it computes).
+    static QList<double> speedChoices();
 
 public slots:
     void openPreset(const QString& name);
     void openFile(const QString& path);
     void startDemo(const jamscope::Demo& demo);
+    /// Generates a packing in the engine thread, with a progress dialog whose Cancel stops it
+    /// (the session before it stays).
+    void startGeneration(const jamscope::GenerateRequest& request);
 
 protected:
     void closeEvent(QCloseEvent* e) override;
@@ -55,17 +69,20 @@ protected:
 
 private:
     void buildMenus();
+    void buildRunBar(QMenu* run);
+    void connectEngine();
     void onFrameReady();
     void onSessionStarted(const QString& title);
+    void onPresetLoaded(const QString& name);
     void onPackingOpened(const QString& source, const QString& note);
     void display(const FramePtr& frame, const FramePtr& overlay = {});
     void showEventAt(long frameBefore, long frameAfter);
     void applySettings();
     void applyDisplay();
+    void updateReadout();
     void error(const QString& text);
     void newPacking();
     void exportPlots();
-    void inspectDisk(int index);
     void inspectContact(int index);
 
     static constexpr qint64 refreshMs = 16; ///< the least time between two updates (60 Hz)
@@ -79,7 +96,10 @@ private:
     StatusPanel* status_;
     ControlPanel* controls_;
     QTextBrowser* guide_;
-    QLabel* selection_;
+    Inspector* inspector_;
+    QLabel* readout_ = nullptr;
+    QComboBox* speed_ = nullptr;
+    QPointer<QProgressDialog> progress_;
     FramePtr shown_;
     long appended_ = -1;       ///< last frame index added to the plots and tables
     bool following_ = true;    ///< show the latest frame (false while scrubbed back)

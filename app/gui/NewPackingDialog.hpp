@@ -1,7 +1,7 @@
 #pragma once
 // "New packing": a disordered jammed packing (N, eta, alpha, seed, target pressure or phi) or a
-// hexagonal crystal (nx, ny, phi). The generation runs in the engine thread, with progress in the
-// status bar; Pause cancels it.
+// hexagonal crystal (nx, ny, phi). The generation runs in the engine thread, with a progress
+// dialog (MainWindow::startGeneration) whose Cancel stops it.
 #include "EngineWorker.hpp"
 #include <QDialog>
 

@@ -185,6 +185,48 @@ private slots:
         QCOMPARE(s.spec.minimizer.tolerance, paperTolerance(Ensemble::FixedPressure));
     }
 
+    // Run stops at the preset's end strain, and Run again goes on past it (issue 11, item 10).
+    void runStopsAtThePresetsEnd() {
+        Engine e;
+        presetWithStep(e, "gamma-pressure", 1e-3, Precision::Double);
+        QVERIFY(waitForDoubleSession(e));
+        QSignalSpy stopped(e.worker(), &EngineWorker::reachedStop);
+        e.run();
+        QVERIFY(QTest::qWaitFor([&] { return stopped.count() == 1; }, 60000));
+        QVERIFY(QTest::qWaitFor([&] { return !e.worker()->running(); }, 5000));
+        QCOMPARE(e.worker()->frameCount(), 16L);
+        QCOMPARE(e.worker()->frameAt(15)->strain, 0.015);
+        e.run();
+        QVERIFY(waitForFrames(e, 18));
+        e.pause();
+        QVERIFY(QTest::qWaitFor([&] { return !e.worker()->running(); }, 10000));
+        QVERIFY(e.worker()->frameAt(17)->strain > 0.015);
+        QCOMPARE(stopped.count(), 1);
+    }
+
+    // At a limit of L steps a second, n steps of a Run take at least (n - 1) / L: each step
+    // waits for its turn after the one before (the computing time counts towards it).
+    void theSpeedLimitSpacesTheSteps() {
+        EngineWorker w;
+        SessionSettings s = shear(1e-4);
+        s.precision = Precision::Double;
+        w.loadPreset("crystal");
+        w.configure(s); // shear, in double
+        const double start = w.frameAt(w.frameCount() - 1)->strain;
+        w.takeLatestFrame();
+        std::vector<std::chrono::steady_clock::time_point> at;
+        QObject::connect(&w, &EngineWorker::frameReady, [&] {
+            w.takeLatestFrame();
+            at.push_back(std::chrono::steady_clock::now());
+        });
+        constexpr double limit = 20;
+        w.setSpeedLimit(limit);
+        w.run(start + 8 * 1e-4);
+        QCOMPARE(long(at.size()), 8L);
+        const double seconds = std::chrono::duration<double>(at.back() - at.front()).count();
+        QVERIFY2(seconds >= 6 / limit, qPrintable(QString::number(seconds)));
+    }
+
     void destroyingMidRunShutsDownCleanly() {
         auto e = std::make_unique<Engine>();
         e->configure(shear(1e-6));
