@@ -4,6 +4,7 @@ add_library(jamscope_widgets STATIC
   PackingView.cpp
   EventTable.cpp
   ModulusName.cpp
+  AxisTicks.cpp
   PlotPanel.cpp
   StatusPanel.cpp
   Timeline.cpp

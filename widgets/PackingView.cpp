@@ -25,6 +25,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkProperty2D.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkShaderProperty.h>
@@ -38,6 +39,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <tuple>
@@ -567,6 +569,7 @@ struct PackingView::Impl {
     PackingView* q;
     vtkNew<WidgetRenderWindow> window;
     vtkNew<vtkRenderer> renderer;
+    vtkNew<vtkRenderer> legend; ///< the colour bar's strip, drawn over the scene
     vtkNew<vtkScalarBarActor> colorBar;
     vtkNew<vtkLookupTable> lut;
 
@@ -617,7 +620,8 @@ struct PackingView::Impl {
     void rebuildOverlay();
     void rebuildHighlight();
     void updateImages();
-    void updateColorBar(double lo, double hi, const std::vector<int>& categories);
+    void updateColorBar(double lo, double hi, bool uniform, const std::vector<int>& categories);
+    void showLegend(bool show);
 
     double contactHalfWidth(const FrameContact& c) const;
     double minimumContactHalfWidth() const;
@@ -688,11 +692,20 @@ PackingView::Impl::Impl(PackingView* owner) : q(owner) {
 
     colorBar->SetLookupTable(lut);
     colorBar->SetOrientationToVertical();
-    colorBar->SetPosition(1.0 - kLegendFraction + 0.02, 0.1);
-    colorBar->SetWidth(kLegendFraction - 0.04);
+    // The bar has a renderer of its own over the strip that the fit keeps free for it: the strip
+    // is cleared there, so what the scene draws in it (zoomed, panned, periodic images) goes
+    // under the bar rather than through it.
+    legend->SetViewport(1.0 - kLegendFraction, 0, 1, 1);
+    legend->SetBackground(kBackground.r / 255.0, kBackground.g / 255.0, kBackground.b / 255.0);
+    legend->SetBackgroundAlpha(1.0);
+    legend->SetDraw(false);
+    window->AddRenderer(legend);
+    colorBar->SetPosition(0.08, 0.1);
+    colorBar->SetWidth(0.84);
     colorBar->SetHeight(0.8);
     colorBar->SetNumberOfLabels(5);
     colorBar->SetLabelFormat("%-#6.3g");
+    colorBar->SetBarRatio(0.3); // more of the strip for the labels
     for (vtkTextProperty* t : {colorBar->GetTitleTextProperty(), colorBar->GetLabelTextProperty(),
                                colorBar->GetAnnotationTextProperty()}) {
         t->SetColor(0, 0, 0);
@@ -701,7 +714,12 @@ PackingView::Impl::Impl(PackingView* owner) : q(owner) {
         t->BoldOff();
     }
     colorBar->VisibilityOff();
-    renderer->AddActor2D(colorBar);
+    legend->AddActor2D(colorBar);
+}
+
+void PackingView::Impl::showLegend(bool show) {
+    colorBar->SetVisibility(show);
+    legend->SetDraw(show);
 }
 
 void PackingView::Impl::rebuildAll() {
@@ -717,7 +735,7 @@ void PackingView::Impl::rebuildAll() {
         }
         wrapped.clear();
         addedCount = removedCount = overlayDiskCount = overlayContactCount = 0;
-        colorBar->VisibilityOff();
+        showLegend(false);
         updateImages();
         refit();
         return;
@@ -775,6 +793,7 @@ void PackingView::Impl::rebuildColors() {
         anyMobile = !isRattler(i);
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     std::vector<int> categories;
+    bool uniform = false; ///< one value over the disks coloured
     if (coloring != DiskColoring::Uniform) {
         for (int i = 0; i < n; ++i) {
             if (anyMobile && isRattler(i))
@@ -787,7 +806,8 @@ void PackingView::Impl::rebuildColors() {
         }
         std::sort(categories.begin(), categories.end());
         categories.erase(std::unique(categories.begin(), categories.end()), categories.end());
-        if (!(hi > lo)) { // one value: a small range around it
+        uniform = !(hi > lo);
+        if (uniform) { // one value: a small range around it
             const double pad = std::max(std::abs(lo) * 1e-3, 1e-12);
             lo -= pad;
             hi += pad;
@@ -813,12 +833,13 @@ void PackingView::Impl::rebuildColors() {
         return kDisk;
     };
     disks->setColors(colorOf);
-    updateColorBar(lo, hi, categories);
+    updateColorBar(lo, hi, uniform, categories);
 }
 
-void PackingView::Impl::updateColorBar(double lo, double hi, const std::vector<int>& categories) {
+void PackingView::Impl::updateColorBar(double lo, double hi, bool uniform,
+                                       const std::vector<int>& categories) {
     if (coloring == DiskColoring::Uniform) {
-        colorBar->VisibilityOff();
+        showLegend(false);
         return;
     }
     // The legend is laid out again (text included) only when what it shows changes.
@@ -843,20 +864,26 @@ void PackingView::Impl::updateColorBar(double lo, double hi, const std::vector<i
         colorBar->SetTitle("contacts");
     } else {
         lut->IndexedLookupOff();
-        const int m = 256;
+        // A uniform field: the one colour every disk has (the middle of the map).
+        const int m = uniform ? 1 : 256;
         lut->SetNumberOfTableValues(m);
         for (int k = 0; k < m; ++k) {
-            const double t = double(k) / (m - 1);
+            const double t = m > 1 ? double(k) / (m - 1) : 0.5;
             const Rgb c =
                 coloring == DiskColoring::Size ? packing::viridis(t) : packing::yellowOrangeRed(t);
             lut->SetTableValue(k, c.r / 255.0, c.g / 255.0, c.b / 255.0, 1.0);
         }
         lut->SetTableRange(lo, hi);
         colorBar->DrawAnnotationsOff();
-        colorBar->SetTitle(coloring == DiskColoring::Size ? "diameter" : "pressure");
+        // A uniform field has one value: it is said in the title, not as five equal ticks.
+        const std::string name = coloring == DiskColoring::Size ? "diameter" : "pressure";
+        char value[32];
+        std::snprintf(value, sizeof value, "%.6g", (lo + hi) / 2);
+        colorBar->SetDrawTickLabels(!uniform);
+        colorBar->SetTitle(uniform ? (name + "\n" + value + "\n(uniform)").c_str() : name.c_str());
     }
     lut->Modified();
-    colorBar->VisibilityOn();
+    showLegend(true);
 }
 
 void PackingView::Impl::rebuildCell() {
@@ -1544,6 +1571,17 @@ int PackingView::drawnImageCopies() const {
 }
 bool PackingView::colorBarVisible() const {
     return d->colorBar->GetVisibility();
+}
+
+QString PackingView::colorBarTitle() const {
+    return QString::fromUtf8(d->colorBar->GetTitle() ? d->colorBar->GetTitle() : "");
+}
+
+int PackingView::colorBarTickLabels() const {
+    if (!d->colorBar->GetVisibility() || !d->colorBar->GetDrawTickLabels() ||
+        d->colorBar->GetLookupTable()->GetIndexedLookup())
+        return 0;
+    return d->colorBar->GetNumberOfLabels();
 }
 QColor PackingView::uniformDiskColor() {
     return toQColor(kDisk);

@@ -108,6 +108,9 @@ public:
     int drawnImageCopies() const; ///< 8 when periodic images are drawn, else 0
     int drawnHighlights() const;  ///< disks ringed
     bool colorBarVisible() const;
+    QString colorBarTitle() const;
+    /// Numbered ticks on the colour bar (0 for a uniform field, or contact-number categories).
+    int colorBarTickLabels() const;
     /// Colours of the disks under Uniform colouring, of rattlers, of the disk outlines, and of
     /// the background (for image checks).
     static QColor uniformDiskColor();

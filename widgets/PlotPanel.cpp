@@ -1,13 +1,16 @@
 #include "PlotPanel.hpp"
+#include "AxisTicks.hpp"
 #include "ModulusName.hpp"
 #include "PlotPanelStyle.hpp"
 
+#include <QCategoryAxis>
 #include <QChart>
 #include <QChartView>
 #include <QCursor>
 #include <QGraphicsLayout>
 #include <QGridLayout>
 #include <QImage>
+#include <QLabel>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QPainter>
@@ -68,26 +71,36 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
     auto* grid = new QGridLayout(this);
     grid->setContentsMargins(0, 0, 0, 0);
     grid->setSpacing(2);
+    // One legend for the four plots, in one line: each chart's own would take a third of a
+    // small chart's height and be cut short (exports, which have room, draw them).
+    legend_ = new QLabel(this);
+    legend_->setObjectName("plotLegend");
+    legend_->setTextFormat(Qt::RichText);
+    legend_->setWordWrap(true);
+    legend_->setAlignment(Qt::AlignCenter);
+    grid->addWidget(legend_, 0, 0, 1, 2);
     const QColor curveColors[curveCount] = {QColor(40, 40, 40), QColor(40, 40, 40),
                                             QColor(40, 40, 40), QColor(150, 150, 150),
                                             QColor(40, 40, 40)};
     for (int p = 0; p < plotCount; ++p) {
         PlotItems& it = plots_[p];
         it.chart = new QChart;
-        it.chart->setMargins(QMargins(4, 4, 4, 4));
+        // Room on the right for the label of a tick at the end of the strain axis.
+        it.chart->setMargins(QMargins(2, 2, 16, 2));
         it.chart->legend()->setAlignment(Qt::AlignBottom);
+        it.chart->legend()->hide();
         it.chart->setAnimationOptions(QChart::NoAnimation);
-        it.x = new QValueAxis;
-        it.y = new QValueAxis;
-        it.x->setLabelFormat("%.6g");
-        it.x->setTickCount(3); // a narrow plot has room for three strain labels
-        it.y->setLabelFormat("%.6g");
+        QFont titleFont = it.chart->titleFont();
+        titleFont.setPointSizeF(std::max(7.0, font().pointSizeF() - 0.5));
+        it.chart->setTitleFont(titleFont);
+        it.x = new QCategoryAxis;
+        it.y = new QCategoryAxis;
         it.chart->addAxis(it.x, Qt::AlignBottom);
         it.chart->addAxis(it.y, Qt::AlignLeft);
         it.view = new QChartView(it.chart, this);
         it.view->setRenderHint(QPainter::Antialiasing);
-        it.view->setMinimumSize(180, 150);
-        grid->addWidget(it.view, p / 2, p % 2);
+        it.view->setMinimumSize(170, 130);
+        grid->addWidget(it.view, 1 + p / 2, p % 2);
     }
     for (int c = 0; c < curveCount; ++c) {
         auto* s = new QLineSeries;
@@ -179,6 +192,10 @@ QValueAxis* PlotPanel::axisY(Plot plot) {
     return plots_[plot].y;
 }
 
+QString PlotPanel::legendText() const {
+    return legend_->text();
+}
+
 int PlotPanel::eventMarkerCount(ChangeType type) const {
     int n = 0;
     for (const Marker& m : markers_)
@@ -200,11 +217,23 @@ void PlotPanel::applyLabels(const Frame& f) {
     for (int c = 0; c < curveCount; ++c)
         curves_[c]->setName(curveNames_[c]);
     const QString titles[plotCount] = {
-        fixedPressure ? QStringLiteral("Enthalpy H = U + p_t A") : QStringLiteral("Energy U"),
-        compression ? QStringLiteral("Pressure p") : QStringLiteral("Stress Σ"),
+        fixedPressure ? QStringLiteral("Enthalpy H") : QStringLiteral("Energy U"),
+        compression ? QStringLiteral("Pressure p")
+                    : QStringLiteral("Stress ") + curveNames_[StressCurve],
         modulus.symbol + QStringLiteral(" ") + modulus.path,
-        QStringLiteral("Excess coordination z − z_iso")};
+        QStringLiteral("Coordination z − z_iso")};
+    plots_[EnergyPlot].view->setToolTip(fixedPressure
+                                            ? tr("The enthalpy H = U + p_t A, drawn from its "
+                                                 "value in the first frame, H₀")
+                                            : tr("The energy U, drawn from its value in the "
+                                                 "first frame, U₀"));
     plots_[ModulusPlot].view->setToolTip(modulus.details);
+    legend_->setText(
+        tr("<span style='color:#282828'>━</span> %1 &nbsp; <span style='color:#969696'>━</span> "
+           "%1 affine &nbsp; <span style='color:%2'>●</span> point change &nbsp; "
+           "<span style='color:%3'>■</span> jump change")
+            .arg(curveNames_[ModulusCurve], eventColor(ChangeType::Point).name(),
+                 eventColor(ChangeType::Jump).name()));
     for (int p = 0; p < plotCount; ++p) {
         plots_[p].chart->setTitle(titles[p]);
         plots_[p].x->setTitleText(strainLabel_);
@@ -305,13 +334,15 @@ void PlotPanel::updateRanges() {
         double y0 = 0, y1 = 1;
         if (!yRange_[p].empty)
             paddedRange(yRange_[p].lo, yRange_[p].hi, true, y0, y1);
+        // The strain axis spans the data exactly, with at most three round ticks (a narrow plot
+        // has room for three strain labels); the value axes widen to round ticks, at most five.
         if (plots_[p].x->min() != x0 || plots_[p].x->max() != x1)
-            plots_[p].x->setRange(x0, x1);
-        // Round numbers on the value axes (the strain axis spans the data exactly).
+            applyTicks(plots_[p].x, x0, x1, roundTicks(x0, x1, 3));
         if (yShown_[p][0] != y0 || yShown_[p][1] != y1) {
             yShown_[p] = {y0, y1};
-            plots_[p].y->setRange(y0, y1);
-            plots_[p].y->applyNiceNumbers();
+            double lo = y0, hi = y1;
+            const AxisTicks ticks = roundRange(lo, hi, 5);
+            applyTicks(plots_[p].y, lo, hi, ticks);
         }
     }
 }
@@ -465,6 +496,18 @@ bool PlotPanel::fail(const QString& message) {
 
 void PlotPanel::renderPlots(QPainter& painter, const QRectF& target) {
     flush();
+    // An export has room for each chart's legend, which the screen leaves out.
+    struct Legends {
+        std::array<PlotItems, plotCount>& plots;
+        explicit Legends(std::array<PlotItems, plotCount>& p) : plots(p) {
+            for (PlotItems& it : plots)
+                it.chart->legend()->show();
+        }
+        ~Legends() {
+            for (PlotItems& it : plots)
+                it.chart->legend()->hide();
+        }
+    } shown(plots_);
     const double w = target.width() / 2, h = target.height() / 2;
     for (int p = 0; p < plotCount; ++p) {
         const QRectF cell(target.x() + (p % 2) * w, target.y() + (p / 2) * h, w, h);

@@ -19,7 +19,9 @@
 #include <array>
 #include <vector>
 
+class QCategoryAxis;
 class QChart;
+class QLabel;
 class QChartView;
 class QLineSeries;
 class QScatterSeries;
@@ -84,6 +86,8 @@ public:
     int eventMarkerCount() const { return static_cast<int>(markers_.size()); }
     /// What hovering the curve at this point shows.
     QString hoverText(Curve curve, const QPointF& point) const;
+    /// The legend line shown above the plots.
+    QString legendText() const;
     /// The strain's display symbol (γ, η or φ) and the curves' names, set by the first frame.
     QString strainLabel() const { return strainLabel_; }
     QString curveName(Curve curve) const { return curveNames_[curve]; }
@@ -104,8 +108,8 @@ private:
     struct PlotItems {
         QChartView* view = nullptr;
         QChart* chart = nullptr;
-        QValueAxis* x = nullptr;
-        QValueAxis* y = nullptr;
+        QCategoryAxis* x = nullptr; ///< value axes labelled at round ticks (AxisTicks.hpp)
+        QCategoryAxis* y = nullptr;
         QScatterSeries* events[2] = {nullptr, nullptr};
         QLineSeries* cursor = nullptr;
     };
@@ -124,6 +128,7 @@ private:
     bool fail(const QString& message);
 
     std::array<PlotItems, plotCount> plots_;
+    QLabel* legend_ = nullptr; ///< one line for the four plots
     std::array<QLineSeries*, curveCount> curves_{};
     std::array<QList<QPointF>, curveCount> drawn_;               ///< what the curves show
     std::array<std::array<QList<QPointF>, 2>, plotCount> marks_; ///< point, jump markers

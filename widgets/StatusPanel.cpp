@@ -87,9 +87,11 @@ void StatusPanel::setFrame(FramePtr frame) {
                                : tr("Unstable: the Hessian is not positive definite (a saddle, "
                                     "not a minimum)"));
     warning_->setVisible(!f.stable);
-    note_->setText(tr("%1 < 0 %2: %3 is concave in the strain here. The state is stable (its "
-                      "Hessian is positive definite).")
-                       .arg(m.symbol, m.path, energySymbol(f.ensemble)));
+    note_->setText(tr("%1 < 0 %2, and the state is stable (its Hessian is positive definite)")
+                       .arg(m.symbol, m.path));
+    note_->setToolTip(tr("%1 is concave in the strain here: a property of the path, not an "
+                         "instability.")
+                          .arg(energySymbol(f.ensemble)));
     note_->setVisible(f.stable && f.modulus < 0);
 }
 

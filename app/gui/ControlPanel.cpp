@@ -3,6 +3,7 @@
 #include <QComboBox>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QSettings>
@@ -46,7 +47,7 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
     pressure_->setToolTip(tr("Target pressure p_t (units ε/⟨σ⟩²), in [1e-12, 1]"));
     step_ = new QLineEdit(number(shown_.step), run);
     step_->setToolTip(tr("Strain step, in [1e-12, 0.1]"));
-    adaptive_ = new QCheckBox(tr("Adaptive steps"), run);
+    adaptive_ = new QCheckBox(tr("adaptive"), run);
     adaptive_->setToolTip(tr("Grow the step while the contact network is unchanged and linear "
                              "response predicts the positions; every event is still located"));
     stopAt_ = new QLineEdit(run);
@@ -56,6 +57,11 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
     precision_ = new QComboBox(run);
     precision_->addItem(tr("long double (80-bit)"), int(Precision::LongDouble));
     precision_->addItem(tr("double"), int(Precision::Double));
+    // Combos as narrow as a dozen characters: the column's width is the view's.
+    for (QComboBox* c : {protocol_, ensemble_, precision_}) {
+        c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        c->setMinimumContentsLength(12);
+    }
     error_ = new QLabel(run);
     error_->setWordWrap(true);
     error_->setStyleSheet(QStringLiteral("color: #b00000;"));
@@ -70,8 +76,10 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
     form->addRow(tr("Protocol"), protocol_);
     form->addRow(tr("Ensemble"), ensemble_);
     form->addRow(tr("Target p"), pressure_);
-    form->addRow(tr("Step"), step_);
-    form->addRow(QString(), adaptive_);
+    auto* stepRow = new QHBoxLayout;
+    stepRow->addWidget(step_, 1);
+    stepRow->addWidget(adaptive_);
+    form->addRow(tr("Step"), stepRow);
     form->addRow(tr("Run stops at"), stopAt_);
     form->addRow(tr("Precision"), precision_);
     form->addRow(error_);
@@ -84,15 +92,22 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
     coloring_->addItem(tr("Diameter"), int(DiskColoring::Size));
     coloring_->addItem(tr("Pressure per disk"), int(DiskColoring::Pressure));
     coloring_->addItem(tr("Contact number"), int(DiskColoring::ContactNumber));
-    contacts_ = new QCheckBox(tr("Contact network (width ~ force)"), view);
+    contacts_ = new QCheckBox(tr("contacts"), view);
+    contacts_->setToolTip(tr("The contact network, each contact as wide as its force"));
     contacts_->setChecked(true);
-    motion_ = new QCheckBox(tr("Motion field dr/dq"), view);
+    motion_ = new QCheckBox(tr("dr/dq"), view);
+    motion_->setToolTip(tr("The motion field dr/dq as arrows (computed only while shown)"));
     motion_->setChecked(true);
-    images_ = new QCheckBox(tr("Periodic images"), view);
+    images_ = new QCheckBox(tr("images"), view);
+    images_->setToolTip(tr("The periodic images of the disks and contacts around the cell"));
+    coloring_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    coloring_->setMinimumContentsLength(12);
     vform->addRow(tr("Colour by"), coloring_);
-    vform->addRow(contacts_);
-    vform->addRow(motion_);
-    vform->addRow(images_);
+    auto* shown = new QHBoxLayout;
+    for (QCheckBox* c : {contacts_, motion_, images_})
+        shown->addWidget(c);
+    shown->addStretch(1);
+    vform->addRow(tr("Show"), shown);
     layout->addWidget(view);
     layout->addStretch(1);
 

@@ -26,6 +26,7 @@
 #include <QMimeData>
 #include <QProgressDialog>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTextBrowser>
@@ -62,11 +63,20 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     leftLayout->addWidget(status_);
     leftLayout->addWidget(inspector_);
     leftLayout->addStretch(1);
+    // The column scrolls rather than set the window's least height: the window fits a 1280 x 720
+    // projector.
+    auto* leftScroll = new QScrollArea(this);
+    leftScroll->setWidget(left);
+    leftScroll->setWidgetResizable(true);
+    leftScroll->setFrameShape(QFrame::NoFrame);
+    leftScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    leftScroll->setMinimumWidth(left->minimumSizeHint().width() +
+                                leftScroll->verticalScrollBar()->sizeHint().width());
     QDockWidget* controlsDock =
-        dock(this, tr("Controls"), "controls", left, Qt::LeftDockWidgetArea);
+        dock(this, tr("Controls"), "controls", leftScroll, Qt::LeftDockWidgetArea);
 
     plots_ = new PlotPanel(this);
-    plots_->setMinimumWidth(420);
+    plots_->setMinimumWidth(360);
     QDockWidget* plotsDock = dock(this, tr("Plots"), "plots", plots_, Qt::RightDockWidgetArea);
     guide_ = new QTextBrowser(this);
     QDockWidget* guideDock = dock(this, tr("Guide"), "guide", guide_, Qt::RightDockWidgetArea);
@@ -81,8 +91,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         dock(this, tr("Events and timeline"), "events", bottom, Qt::BottomDockWidgetArea);
     // Default proportions: the view in the middle, plots a third of the width, the events low.
     resizeDocks({controlsDock, plotsDock}, {300, 520}, Qt::Horizontal);
-    resizeDocks({plotsDock, guideDock}, {620, 200}, Qt::Vertical);
-    resizeDocks({eventsDock}, {170}, Qt::Vertical);
+    resizeDocks({plotsDock, guideDock}, {600, 300}, Qt::Vertical);
+    resizeDocks({eventsDock}, {130}, Qt::Vertical);
     statusBar()->showMessage(tr("Ready"));
 
     buildMenus();

@@ -46,7 +46,16 @@ int main(int argc, char** argv) {
         std::cerr << "jamscope: --steps must be >= 0 and --size WxH at least 200x200\n";
         return 2;
     }
-    window.resize(wh[0].toInt(), wh[1].toInt());
+    const QSize wanted(wh[0].toInt(), wh[1].toInt());
+    const QSize least = window.minimumSizeHint().expandedTo(window.minimumSize());
+    if (headless && (wanted.width() < least.width() || wanted.height() < least.height())) {
+        // A smaller window would be a scaled, distorted picture of a larger one.
+        std::cerr << "jamscope: --size " << wanted.width() << "x" << wanted.height()
+                  << " is smaller than the window's least size " << least.width() << "x"
+                  << least.height() << '\n';
+        return 2;
+    }
+    window.resize(wanted);
     window.show();
     if (parser.isSet(demo)) {
         const QString d = parser.value(demo);
@@ -97,15 +106,13 @@ int main(int argc, char** argv) {
         }
         if (window.shownFrame() == nullptr || window.shownFrame()->index + 1 < frames)
             return; // let the window draw the latest frame first
-        QImage image = window.grab().toImage();
-        const QSize wanted(wh[0].toInt(), wh[1].toInt());
-        if (image.size() != wanted) {
-            // The window's layout has a minimum size larger than asked for.
-            std::cerr << "jamscope: the window needs at least " << image.width() << "x"
-                      << image.height() << "; the screenshot is scaled to " << wanted.width() << "x"
-                      << wanted.height() << '\n';
-            image = image.scaled(wanted, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
-        }
+        const QImage image = window.grab().toImage();
+        if (image.size() != wanted)
+            return fail(QStringLiteral("the window is %1x%2, not the %3x%4 asked for")
+                            .arg(image.width())
+                            .arg(image.height())
+                            .arg(wanted.width())
+                            .arg(wanted.height()));
         if (image.isNull() || !image.save(parser.value(shot)))
             return fail("could not write " + parser.value(shot));
         app.quit();

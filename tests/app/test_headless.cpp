@@ -23,11 +23,13 @@ class TestHeadless : public QObject {
 private slots:
     void screenshotOfAPreset() {
         const QString png = dir.filePath("crystal.png");
+        // At a 1280 x 720 projector's size, drawn at that size (not scaled from a larger one).
         const Run r =
-            app({"--preset", "crystal", "--steps", "3", "--screenshot", png, "--size", "900x640"});
+            app({"--preset", "crystal", "--steps", "3", "--screenshot", png, "--size", "1280x720"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(!r.err.contains("scaled") && !r.err.contains("least size"), qPrintable(r.err));
         const QImage image(png);
-        QCOMPARE(image.size(), QSize(900, 640));
+        QCOMPARE(image.size(), QSize(1280, 720));
         // Not blank: the disks' colour covers a good part of the view.
         int disk = 0;
         for (int y = 0; y < image.height(); y += 2)
@@ -41,9 +43,9 @@ private slots:
 
     void demoStopsAtItsChange() {
         const QString png = dir.filePath("jump.png");
-        const Run r = app({"--demo", "jump", "--screenshot", png, "--size", "800x600"});
+        const Run r = app({"--demo", "jump", "--screenshot", png, "--size", "1024x700"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
-        QVERIFY(QImage(png).size() == QSize(800, 600));
+        QVERIFY(QImage(png).size() == QSize(1024, 700));
     }
 
     void failuresExitNonZero() {
@@ -51,6 +53,11 @@ private slots:
                  1);
         QCOMPARE(app({"--steps", "-3", "--screenshot", dir.filePath("x.png")}).code, 2);
         QCOMPARE(app({"--size", "10x10", "--screenshot", dir.filePath("x.png")}).code, 2);
+        // Smaller than the window can be: refused, not a distorted picture of a larger window.
+        const Run small = app({"--size", "400x300", "--screenshot", dir.filePath("s.png")});
+        QCOMPARE(small.code, 2);
+        QVERIFY2(small.err.contains("smaller than the window's least size"), qPrintable(small.err));
+        QVERIFY(!QFile::exists(dir.filePath("s.png")));
         const Run r = app({"--preset", "point", "--screenshot", dir.filePath("no/dir/x.png")});
         QCOMPARE(r.code, 1);
         QVERIFY(r.err.contains("could not write"));

@@ -367,6 +367,28 @@ private slots:
         QVERIFY(!jamscopeVersion().isEmpty());
     }
 
+    // The window fits a 1280 x 720 projector (issue 11, item 11): its minimum size, menus,
+    // toolbar, docks and status bar included, and what it shows when resized to it.
+    void theWindowFitsA1280x720Projector() {
+        const auto w = windowOn("gamma-pressure");
+        QVERIFY(w);
+        QStringList sizes;
+        for (QDockWidget* d : w->findChildren<QDockWidget*>())
+            sizes << QString("%1 %2x%3")
+                         .arg(d->objectName())
+                         .arg(d->minimumSizeHint().width())
+                         .arg(d->minimumSizeHint().height());
+        const QSize least = w->minimumSizeHint().expandedTo(w->minimumSize());
+        QVERIFY2(least.width() <= 1280 && least.height() <= 720,
+                 qPrintable(QString("needs %1x%2; docks: %3")
+                                .arg(least.width())
+                                .arg(least.height())
+                                .arg(sizes.join(", "))));
+        w->resize(1280, 720);
+        QVERIFY(QTest::qWaitFor([&] { return w->size() == QSize(1280, 720); }, 5000));
+        QCOMPARE(w->grab().size(), QSize(1280, 720));
+    }
+
     void corruptFileKeepsThePreviousState() {
         const auto w = windowOn("point");
         QVERIFY(w);

@@ -345,6 +345,41 @@ private slots:
         QCOMPARE(view->drawnOverlayDisks(), 0);
     }
 
+    // A uniform field has one colour and one value: said in the colour bar's title, not as
+    // five equal ticks (issue 11, item 11).
+    void aUniformFieldHasOneValueOnTheColourBar() {
+        showView();
+        view->setFrame(crystalFrame()); // monodisperse: every diameter is 1
+        view->setColoring(DiskColoring::Size);
+        QVERIFY(view->colorBarVisible());
+        QCOMPARE(view->colorBarTickLabels(), 0);
+        QVERIFY2(view->colorBarTitle().contains("uniform") && view->colorBarTitle().contains("1"),
+                 qPrintable(view->colorBarTitle()));
+        view->setFrame(disorderedFrame());
+        QCOMPARE(view->colorBarTickLabels(), 5);
+        QCOMPARE(view->colorBarTitle(), QString("diameter"));
+    }
+
+    // The colour bar's strip is opaque: the periodic images drawn around the cell stop at it
+    // (before, they ran under the bar and its labels).
+    void theColourBarStripCoversTheScene() {
+        showView(800, 400);
+        view->setFrame(disorderedFrame());
+        view->setShowImages(true);
+        view->setColoring(DiskColoring::Pressure);
+        const QImage img = view->renderImage(QSize(800, 400));
+        // Left of the bar, inside the strip (the right 17 % of the view; the bar starts 8 % of
+        // the strip into it): the background only.
+        const int from = int(std::ceil(0.83 * 800)) + 1, to = int(0.83 * 800 + 0.07 * 0.17 * 800);
+        QVERIFY(to > from);
+        const QImage band = img.copy(from, 0, to - from, img.height());
+        QCOMPARE(countColor(band, PackingView::backgroundColor(), 0), band.width() * band.height());
+        // Left of the strip the images are drawn.
+        const QImage scene = img.copy(from - 40, 0, 30, img.height());
+        QVERIFY(countColor(scene, PackingView::backgroundColor(), 0) <
+                scene.width() * scene.height());
+    }
+
     void picksDisksAndContacts() {
         const FramePtr f = disorderedFrame();
         showView(400, 400);

@@ -1,6 +1,7 @@
 // The live plots, the event table, the timeline and the status panel, fed with frames of a real
 // run: the hexagonal crystal under polydispersity strain at fixed phi (48 contacts against 31
 // isostatic, a few point changes up to eta = 0.05).
+#include "AxisTicks.hpp"
 #include "EventTable.hpp"
 #include "PlotPanel.hpp"
 #include "PlotPanelStyle.hpp"
@@ -10,6 +11,7 @@
 #include "protocols/StrainRun.hpp"
 #include "session/Frame.hpp"
 
+#include <QCategoryAxis>
 #include <QChart>
 #include <QChartView>
 #include <QFile>
@@ -164,6 +166,55 @@ private slots:
         QCOMPARE(panel.curveName(PlotPanel::ModulusCurve), QString("G_η"));
         QCOMPARE(panel.chart(PlotPanel::ModulusPlot)->title(), QString("G_η at fixed φ"));
         QCOMPARE(panel.axisY(PlotPanel::ContactPlot)->titleText(), QString("z − z_iso"));
+    }
+
+    // Round ticks (issue 11, item 11): 0 is exactly 0, labels have the digits that tell them
+    // apart and no more, and the strain axis has at most three.
+    void roundTicksAreExactAndShort() {
+        double lo = -0.1 + 1e-17, hi = 0.3 - 2e-17;
+        AxisTicks t = roundRange(lo, hi, 5);
+        QCOMPARE(t.labels, QStringList({"-0.1", "0", "0.1", "0.2", "0.3"}));
+        QVERIFY(t.values[1] == 0.0);
+        QCOMPARE(lo, -0.1);
+        lo = -4.1e-7;
+        hi = 4.3e-7;
+        t = roundRange(lo, hi, 5);
+        QCOMPARE(t.labels, QStringList({"-5e-07", "0", "5e-07"}));
+        QCOMPARE(roundTicks(0, 0.00388779, 3).labels, QStringList({"0", "0.002"}));
+        QCOMPARE(roundTicks(0, 0.004, 3).labels, QStringList({"0", "0.002", "0.004"}));
+        QCOMPARE(roundTicks(0.38, 0.383, 3).labels, QStringList({"0.38", "0.382"}));
+        QCOMPARE(roundTicks(1000.001, 1000.003, 3).labels,
+                 QStringList({"1000.001", "1000.002", "1000.003"}));
+        QVERIFY(roundTicks(1, 1, 3).values.empty());
+        QVERIFY(roundTicks(0, std::nan(""), 3).values.empty());
+    }
+
+    // On the plots: every y axis labelled at round multiples of its step, 0 shown as "0" when
+    // the range holds it; the strain axis at most three labels. One legend line above the plots,
+    // the charts' own hidden on screen.
+    void axesAndLegendOnScreen() {
+        PlotPanel panel;
+        panel.setFrames(s_.frames);
+        for (int p = 0; p < PlotPanel::plotCount; ++p) {
+            for (QValueAxis* a :
+                 {panel.axisY(PlotPanel::Plot(p)), panel.axisX(PlotPanel::Plot(p))}) {
+                auto* axis = qobject_cast<QCategoryAxis*>(a);
+                QVERIFY(axis);
+                const QStringList labels = axis->categoriesLabels();
+                QVERIFY(labels.size() >= 1 &&
+                        labels.size() <= (a == panel.axisX(PlotPanel::Plot(p)) ? 3 : 5));
+                for (const QString& l : labels) {
+                    QVERIFY2(!l.contains("e-1") || std::abs(l.toDouble()) > 1e-12, qPrintable(l));
+                    QVERIFY(l.size() <= 8);
+                }
+                if (axis->min() < 0 && axis->max() > 0 && axis == panel.axisY(PlotPanel::Plot(p)))
+                    QVERIFY2(labels.contains("0"), qPrintable(labels.join(' ')));
+            }
+            QVERIFY(!panel.chart(PlotPanel::Plot(p))->legend()->isVisible());
+        }
+        QVERIFY(panel.legendText().contains("point change") &&
+                panel.legendText().contains("jump change") &&
+                panel.legendText().contains("G_η affine"));
     }
 
     void labelsFollowTheProtocol() {
@@ -404,12 +455,16 @@ private slots:
             }
         QVERIFY2(dark > 1000, qPrintable(QString::number(dark)));
         QVERIFY2(blue > 20, qPrintable(QString::number(blue)));
-        // The legend shows both kinds of change, not the cursor.
+        // The charts' legends, drawn in exports (hidden on screen), show both kinds of change,
+        // not the cursor.
         for (int p = 0; p < PlotPanel::plotCount; ++p) {
             QLegend* legend = panel.chart(PlotPanel::Plot(p))->legend();
+            QVERIFY(!legend->isVisible());
+            legend->show();
             for (ChangeType t : {ChangeType::Point, ChangeType::Jump})
                 QVERIFY(legend->markers(panel.eventSeries(PlotPanel::Plot(p), t))[0]->isVisible());
             QVERIFY(!legend->markers(panel.cursorSeries(PlotPanel::Plot(p)))[0]->isVisible());
+            legend->hide();
         }
         // The panel on screen is untouched by the export.
         QCOMPARE(panel.chartView(PlotPanel::EnergyPlot)->chart()->size().toSize(),
