@@ -28,6 +28,7 @@ EngineWorker::EngineWorker(QObject* parent) : QObject(parent) {
     qRegisterMetaType<SessionSettings>();
     qRegisterMetaType<GenerateRequest>();
     qRegisterMetaType<ControlChoices>();
+    qRegisterMetaType<ErrorKind>();
 }
 
 EngineWorker::~EngineWorker() = default;
@@ -49,7 +50,8 @@ FramePtr EngineWorker::frameAt(long index) {
     } catch (const IoError& e) {
         if (!readReported_.exchange(true))
             emit errorOccurred(
-                QStringLiteral("The session history: %1").arg(QString::fromStdString(e.what())));
+                QStringLiteral("The session history: %1").arg(QString::fromStdString(e.what())),
+                ErrorKind::System);
         return {};
     }
 }
@@ -76,7 +78,8 @@ void EngineWorker::record(const FramePtr& frame) {
             spillReported_.store(true);
             emit errorOccurred(QStringLiteral("The session history could not be spilled to disk: "
                                               "%1; it stays in memory")
-                                   .arg(QString::fromStdString(why)));
+                                   .arg(QString::fromStdString(why)),
+                               ErrorKind::System);
         }
     }
 }
@@ -109,8 +112,12 @@ void EngineWorker::guarded(const char* what, F&& f) {
         f();
     } catch (const Cancelled&) {
         emit message(QStringLiteral("%1 cancelled").arg(what));
+    } catch (const BadInput& e) {
+        emit errorOccurred(QStringLiteral("%1: %2").arg(what, QString::fromStdString(e.what())),
+                           ErrorKind::BadInput);
     } catch (const std::exception& e) {
-        emit errorOccurred(QStringLiteral("%1: %2").arg(what, QString::fromStdString(e.what())));
+        emit errorOccurred(QStringLiteral("%1: %2").arg(what, QString::fromStdString(e.what())),
+                           ErrorKind::System);
     }
 }
 
@@ -244,7 +251,8 @@ void EngineWorker::step() {
         const std::string why =
             session_->advance(target, &pause_, [this](const FramePtr& f) { publish(f, true); });
         if (!why.empty() && why != "cancelled")
-            emit errorOccurred(QStringLiteral("Step stopped: %1").arg(QString::fromStdString(why)));
+            emit errorOccurred(QStringLiteral("Step stopped: %1").arg(QString::fromStdString(why)),
+                               ErrorKind::NotConverged);
     });
 }
 
@@ -285,7 +293,8 @@ void EngineWorker::run(double target) {
         if (why == "cancelled")
             emit message(QStringLiteral("Paused"));
         else if (!why.empty())
-            emit errorOccurred(QStringLiteral("Run stopped: %1").arg(QString::fromStdString(why)));
+            emit errorOccurred(QStringLiteral("Run stopped: %1").arg(QString::fromStdString(why)),
+                               ErrorKind::NotConverged);
         else if (toStop)
             emit reachedStop(session_->strain());
     });

@@ -25,6 +25,10 @@
 
 namespace jamscope {
 
+/// What an error was: what the user gave (a parameter, a file, a preset), a run that did not
+/// converge, or a failure of the system (a file that cannot be written, a full disk).
+enum class ErrorKind { BadInput, NotConverged, System };
+
 /// What the control panel chooses. The worker merges it into its session settings, which it alone
 /// owns: the direction (Reverse), the refinement width and the memory budgets are not the panel's
 /// and are kept.
@@ -105,7 +109,7 @@ signals:
     /// A Run stopped at the settings' stopAt.
     void reachedStop(double strain);
     void message(const QString& text);
-    void errorOccurred(const QString& text);
+    void errorOccurred(const QString& text, jamscope::ErrorKind kind);
     /// A new session started (loaded, generated, preset, reset): the frame history restarts.
     void sessionStarted(const QString& title);
     /// A preset was loaded with these settings.
@@ -148,3 +152,4 @@ private:
 Q_DECLARE_METATYPE(jamscope::SessionSettings)
 Q_DECLARE_METATYPE(jamscope::GenerateRequest)
 Q_DECLARE_METATYPE(jamscope::ControlChoices)
+Q_DECLARE_METATYPE(jamscope::ErrorKind)

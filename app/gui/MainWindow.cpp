@@ -332,7 +332,7 @@ void MainWindow::onPresetLoaded(const QString& name) {
                                  QString::fromStdString(p.description).toHtmlEscaped(),
                                  QString::fromStdString(p.figure)));
     } catch (const std::exception& e) {
-        error(QString::fromStdString(e.what()));
+        error(QString::fromStdString(e.what()), ErrorKind::BadInput);
     }
 }
 
@@ -465,7 +465,9 @@ void MainWindow::applyDisplay() {
     view_->setShowImages(controls_->showImages());
 }
 
-void MainWindow::error(const QString& text) {
+void MainWindow::error(const QString& text, ErrorKind kind) {
+    if (errors_.isEmpty())
+        firstError_ = kind;
     errors_ << text;
     if (headless_)
         return;
@@ -505,7 +507,8 @@ void MainWindow::exportPlots() {
                         ? plots_->exportCsv(path)
                         : plots_->exportPng(path, {1600, 1200});
     if (!ok)
-        error(tr("Could not export the plots to %1").arg(path));
+        error(tr("Could not export the plots to %1: %2").arg(path, plots_->errorString()),
+              ErrorKind::System);
 }
 
 void MainWindow::inspectContact(int k) {

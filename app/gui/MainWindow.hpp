@@ -43,6 +43,8 @@ public:
     /// Errors are shown as dialogs, or (headless) collected here and printed.
     void setHeadless(bool headless) { headless_ = headless; }
     QStringList errors() const { return errors_; }
+    /// What the first error was (meaningful when errors() is not empty).
+    ErrorKind firstErrorKind() const { return firstError_; }
     /// The guide's text, the inspector's (what was clicked), and the read-out of the strain,
     /// the direction and where a Run stops.
     QString guideText() const;
@@ -80,7 +82,7 @@ private:
     void applySettings();
     void applyDisplay();
     void updateReadout();
-    void error(const QString& text);
+    void error(const QString& text, ErrorKind kind);
     void newPacking();
     void exportPlots();
     void inspectContact(int index);
@@ -106,6 +108,7 @@ private:
     std::optional<Demo> demo_; ///< a demo running up to its first change
     bool headless_ = false;
     QStringList errors_;
+    ErrorKind firstError_ = ErrorKind::System;
 };
 
 } // namespace jamscope

@@ -3,30 +3,80 @@
 //   jamscope [--preset NAME | --open FILE | --demo point|jump] [--steps K] --screenshot FILE.png
 //            [--size WxH]
 // runs K steps (or the demo up to its event), renders the main window to FILE and exits 0, or
-// exits non-zero with a message on any failure.
+// exits non-zero with a message on any failure, with jamscope-cli's codes (ExitCodes.hpp).
+//
+// The arguments are read before the window system is touched: --help and --version need no
+// display, and a missing display is a message, not an abort.
+#include "DisplayCheck.hpp"
+#include "ExitCodes.hpp"
+#include "HeadlessRun.hpp"
+#include "HelpMenu.hpp"
 #include "MainWindow.hpp"
 #include "PackingView.hpp"
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QElapsedTimer>
-#include <QTimer>
+#include <QCoreApplication>
+#include <cstdlib>
 #include <iostream>
+#include <optional>
 
 namespace {
+
 const char* defaultPreset = "gamma-pressure";
+
+struct Options {
+    QString preset = defaultPreset, open, demo;
+    std::optional<jamscope::HeadlessJob> headless;
+    QSize size;
+    QString platform, display; ///< -platform NAME and -display NAME, if given
+};
+
+// The options QApplication reads itself (QGuiApplication's), which a core application leaves in
+// the arguments: taken out before parsing, -platform and -display remembered for the display check.
+QStringList withoutQtOptions(const QStringList& args, Options& o) {
+    const QStringList withValue{"platform",        "platformpluginpath",
+                                "platformtheme",   "plugin",
+                                "display",         "geometry",
+                                "qwindowgeometry", "qwindowtitle",
+                                "qwindowicon",     "style",
+                                "stylesheet",      "session"};
+    const QStringList flags{"reverse", "nograb", "dograb", "sync"};
+    QStringList kept;
+    for (int i = 0; i < args.size(); ++i) {
+        QString name = args[i];
+        while (name.startsWith('-') && i > 0)
+            name.remove(0, 1);
+        if (i > 0 && args[i].startsWith('-') && withValue.contains(name) && i + 1 < args.size()) {
+            if (name == "platform")
+                o.platform = args[i + 1];
+            if (name == "display")
+                o.display = args[i + 1];
+            ++i;
+        } else if (i == 0 || !args[i].startsWith('-') || !flags.contains(name)) {
+            kept << args[i];
+        }
+    }
+    return kept;
 }
 
-int main(int argc, char** argv) {
-    // VTK 9.1 inside Qt 6 needs a 3.2 core profile, set before the application exists (DESIGN 5);
-    // the same format as the tests and benchmarks.
-    jamscope::PackingView::setDefaultSurfaceFormat();
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName("Jamscope");
-    QApplication::setApplicationName("Jamscope");
+void setNames() {
+    QCoreApplication::setOrganizationName("Jamscope");
+    QCoreApplication::setApplicationName("Jamscope");
+    QCoreApplication::setApplicationVersion(jamscope::jamscopeVersion());
+}
 
+/// The options, or an exit code (help and version printed, or bad usage reported).
+std::optional<int> parse(int argc, char** argv, Options& o) {
+    // A core application only: it needs no display.
+    QCoreApplication core(argc, argv);
+    setNames();
     QCommandLineParser parser;
-    parser.setApplicationDescription("Explore contact changes in jammed disk packings.");
-    parser.addHelpOption();
+    parser.setApplicationDescription(
+        "Explore contact changes in jammed disk packings.\n"
+        "Exit codes: 0 ok, 1 system failure (no display, a file that cannot be written), "
+        "2 bad usage or input, 3 a step that did not converge.");
+    const QCommandLineOption help = parser.addHelpOption();
+    const QCommandLineOption version = parser.addVersionOption();
     const QCommandLineOption preset("preset", "Start on preset NAME.", "NAME", defaultPreset);
     const QCommandLineOption open("open", "Start on the packing in FILE.", "FILE");
     const QCommandLineOption demo("demo", "Run a demo: point or jump.", "NAME");
@@ -34,90 +84,80 @@ int main(int argc, char** argv) {
     const QCommandLineOption shot("screenshot", "Render the window to FILE and exit.", "FILE");
     const QCommandLineOption size("size", "Window size for the screenshot.", "WxH", "1400x900");
     parser.addOptions({preset, open, demo, steps, shot, size});
-    parser.process(app);
-
-    jamscope::MainWindow window;
-    const bool headless = parser.isSet(shot);
-    window.setHeadless(headless);
+    if (!parser.parse(withoutQtOptions(core.arguments(), o))) {
+        std::cerr << "jamscope: " << parser.errorText().toStdString() << " (see --help)\n";
+        return jamscope::ExitBadUsage;
+    }
+    if (parser.isSet(help)) {
+        std::cout << parser.helpText().toStdString();
+        return jamscope::ExitOk;
+    }
+    if (parser.isSet(version)) {
+        std::cout << "jamscope " << jamscope::jamscopeVersion().toStdString() << '\n';
+        return jamscope::ExitOk;
+    }
     bool okSteps = false;
     const int k = parser.value(steps).toInt(&okSteps);
     const QStringList wh = parser.value(size).split('x');
     if (!okSteps || k < 0 || wh.size() != 2 || wh[0].toInt() < 200 || wh[1].toInt() < 200) {
         std::cerr << "jamscope: --steps must be >= 0 and --size WxH at least 200x200\n";
-        return 2;
+        return jamscope::ExitBadUsage;
     }
-    const QSize wanted(wh[0].toInt(), wh[1].toInt());
+    const QString d = parser.value(demo);
+    if (parser.isSet(demo) && d != "point" && d != "jump") {
+        std::cerr << "jamscope: --demo must be point or jump\n";
+        return jamscope::ExitBadUsage;
+    }
+    o.preset = parser.value(preset);
+    o.open = parser.value(open);
+    o.demo = parser.isSet(demo) ? d : QString();
+    o.size = QSize(wh[0].toInt(), wh[1].toInt());
+    if (parser.isSet(shot))
+        o.headless = jamscope::HeadlessJob{k, parser.isSet(demo), parser.value(shot), o.size};
+    return std::nullopt;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    using namespace jamscope;
+    Options o;
+    if (const std::optional<int> done = parse(argc, argv, o))
+        return *done;
+    const char* env = std::getenv("QT_QPA_PLATFORM");
+    const std::string platform = !o.platform.isEmpty() ? o.platform.toStdString() : env ? env : "";
+    const std::string display = !o.display.isEmpty()     ? o.display.toStdString()
+                                : std::getenv("DISPLAY") ? std::getenv("DISPLAY")
+                                                         : "";
+    // Held until the application has connected (see DisplayCheck.hpp).
+    const DisplayCheck check(platform, display.empty() ? nullptr : display.c_str());
+    if (!check.problem().empty()) {
+        std::cerr << "jamscope: " << check.problem() << '\n';
+        return ExitFailure;
+    }
+
+    // VTK 9.1 inside Qt 6 needs a 3.2 core profile, set before the application exists (DESIGN 5);
+    // the same format as the tests and benchmarks.
+    PackingView::setDefaultSurfaceFormat();
+    QApplication app(argc, argv);
+    setNames();
+    MainWindow window;
+    window.setHeadless(o.headless.has_value());
     const QSize least = window.minimumSizeHint().expandedTo(window.minimumSize());
-    if (headless && (wanted.width() < least.width() || wanted.height() < least.height())) {
+    if (o.headless && (o.size.width() < least.width() || o.size.height() < least.height())) {
         // A smaller window would be a scaled, distorted picture of a larger one.
-        std::cerr << "jamscope: --size " << wanted.width() << "x" << wanted.height()
+        std::cerr << "jamscope: --size " << o.size.width() << "x" << o.size.height()
                   << " is smaller than the window's least size " << least.width() << "x"
                   << least.height() << '\n';
-        return 2;
+        return ExitBadUsage;
     }
-    window.resize(wanted);
+    window.resize(o.size);
     window.show();
-    if (parser.isSet(demo)) {
-        const QString d = parser.value(demo);
-        if (d != "point" && d != "jump") {
-            std::cerr << "jamscope: --demo must be point or jump\n";
-            return 2;
-        }
-        window.startDemo(d == "point" ? jamscope::pointChangeDemo() : jamscope::jumpChangeDemo());
-    } else if (parser.isSet(open)) {
-        window.openFile(parser.value(open));
-    } else {
-        window.openPreset(parser.value(preset));
-    }
-    if (!headless)
-        return app.exec();
-
-    // Headless: wait for the first frame, take K steps (or let the demo reach its event), then
-    // render. Every wait is bounded, and any error ends the run with a message.
-    int taken = 0;
-    QTimer poll;
-    int exitCode = 0;
-    QElapsedTimer clock;
-    clock.start();
-    QObject::connect(&poll, &QTimer::timeout, &app, [&] {
-        const auto* w = window.engine().worker();
-        auto fail = [&](const QString& why) {
-            std::cerr << "jamscope: " << why.toStdString() << '\n';
-            exitCode = 1;
-            app.quit();
-        };
-        if (!window.errors().isEmpty())
-            return fail(window.errors().join("; "));
-        if (clock.elapsed() > 300000)
-            return fail("timed out");
-        const long frames = w->frameCount();
-        if (frames == 0 || w->running())
-            return;
-        if (parser.isSet(demo)) {
-            const auto f = window.shownFrame();
-            if (!f || f->events.empty())
-                return;
-        } else if (frames < taken + 1) {
-            return;
-        } else if (taken < k) {
-            ++taken;
-            window.engine().step();
-            return;
-        }
-        if (window.shownFrame() == nullptr || window.shownFrame()->index + 1 < frames)
-            return; // let the window draw the latest frame first
-        const QImage image = window.grab().toImage();
-        if (image.size() != wanted)
-            return fail(QStringLiteral("the window is %1x%2, not the %3x%4 asked for")
-                            .arg(image.width())
-                            .arg(image.height())
-                            .arg(wanted.width())
-                            .arg(wanted.height()));
-        if (image.isNull() || !image.save(parser.value(shot)))
-            return fail("could not write " + parser.value(shot));
-        app.quit();
-    });
-    poll.start(50);
-    app.exec();
-    return exitCode;
+    if (!o.demo.isEmpty())
+        window.startDemo(o.demo == "point" ? pointChangeDemo() : jumpChangeDemo());
+    else if (!o.open.isEmpty())
+        window.openFile(o.open);
+    else
+        window.openPreset(o.preset);
+    return o.headless ? runHeadless(app, window, *o.headless) : app.exec();
 }

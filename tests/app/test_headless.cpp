@@ -14,6 +14,25 @@ Run app(const QStringList& args) {
     return runProgram(QStringLiteral(JAMSCOPE_APP), args);
 }
 
+// The app with these environment variables changed (an empty value removes the variable).
+Run appWith(const QStringList& args, const QList<QPair<QString, QString>>& changes) {
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    for (const auto& [name, value] : changes) {
+        if (value.isEmpty())
+            env.remove(name);
+        else
+            env.insert(name, value);
+    }
+    QProcess p;
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(JAMSCOPE_APP), args);
+    if (!p.waitForFinished(300000))
+        qFatal("jamscope did not finish");
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
+            QString::fromUtf8(p.readAllStandardOutput()),
+            QString::fromUtf8(p.readAllStandardError())};
+}
+
 } // namespace
 
 class TestHeadless : public QObject {
@@ -48,9 +67,50 @@ private slots:
         QVERIFY(QImage(png).size() == QSize(1024, 700));
     }
 
+    // --help and --version need no display; a missing display (or Qt's offscreen platform,
+    // which has no OpenGL for the view) is a message and exit 1, not an abort or a crash
+    // (issue 11, item 12).
+    void helpAndVersionNeedNoDisplay() {
+        const Run help = appWith({"--help"}, {{"DISPLAY", ""}});
+        QCOMPARE(help.code, 0);
+        QVERIFY2(help.out.contains("--screenshot") && help.out.contains("Exit codes"),
+                 qPrintable(help.out));
+        const Run version = appWith({"--version"}, {{"DISPLAY", ""}});
+        QCOMPARE(version.code, 0);
+        QVERIFY2(version.out.startsWith("jamscope 0."), qPrintable(version.out));
+    }
+
+    void aMissingDisplayIsAClearError() {
+        const QString png = dir.filePath("none.png");
+        const Run none = appWith({"--screenshot", png}, {{"DISPLAY", ""}});
+        QCOMPARE(none.code, 1);
+        QVERIFY2(none.err.contains("no X display") && none.err.contains("xvfb-run"),
+                 qPrintable(none.err));
+        const Run offscreen = appWith({"--screenshot", png}, {{"QT_QPA_PLATFORM", "offscreen"}});
+        QCOMPARE(offscreen.code, 1);
+        QVERIFY2(offscreen.err.contains("'offscreen' has no X display"), qPrintable(offscreen.err));
+        const Run unreachable = appWith({"--screenshot", png}, {{"DISPLAY", ":97"}});
+        QCOMPARE(unreachable.code, 1);
+        QVERIFY2(unreachable.err.contains("cannot connect to the X display ':97'"),
+                 qPrintable(unreachable.err));
+        QVERIFY(!QFile::exists(png));
+    }
+
+    // The CLI's exit codes: 2 for bad usage or input, each error said once.
+    void badInputExitsTwoWithOneMessage() {
+        const Run preset =
+            app({"--preset", "no-such-preset", "--screenshot", dir.filePath("x.png")});
+        QCOMPARE(preset.code, 2);
+        QCOMPARE(preset.err.count("unknown preset 'no-such-preset'"), 1);
+        const Run missing =
+            app({"--open", dir.filePath("missing.h5"), "--screenshot", dir.filePath("x.png")});
+        QCOMPARE(missing.code, 2);
+        QVERIFY2(missing.err.contains("missing.h5"), qPrintable(missing.err));
+        QCOMPARE(app({"--no-such-option"}).code, 2);
+        QCOMPARE(app({"--demo", "sideways", "--screenshot", dir.filePath("x.png")}).code, 2);
+    }
+
     void failuresExitNonZero() {
-        QCOMPARE(app({"--preset", "no-such-preset", "--screenshot", dir.filePath("x.png")}).code,
-                 1);
         QCOMPARE(app({"--steps", "-3", "--screenshot", dir.filePath("x.png")}).code, 2);
         QCOMPARE(app({"--size", "10x10", "--screenshot", dir.filePath("x.png")}).code, 2);
         // Smaller than the window can be: refused, not a distorted picture of a larger window.
