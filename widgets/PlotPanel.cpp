@@ -335,13 +335,14 @@ void PlotPanel::updateRanges() {
         if (!yRange_[p].empty)
             paddedRange(yRange_[p].lo, yRange_[p].hi, true, y0, y1);
         // The strain axis spans the data exactly, with at most three round ticks (a narrow plot
-        // has room for three strain labels); the value axes widen to round ticks, at most five.
+        // has room for three strain labels); the value axes widen to round ticks, at most four
+        // (more do not fit the height of a small plot: Qt elides them to "...").
         if (plots_[p].x->min() != x0 || plots_[p].x->max() != x1)
             applyTicks(plots_[p].x, x0, x1, roundTicks(x0, x1, 3));
         if (yShown_[p][0] != y0 || yShown_[p][1] != y1) {
             yShown_[p] = {y0, y1};
             double lo = y0, hi = y1;
-            const AxisTicks ticks = roundRange(lo, hi, 5);
+            const AxisTicks ticks = roundRange(lo, hi, 4);
             applyTicks(plots_[p].y, lo, hi, ticks);
         }
     }

@@ -202,7 +202,7 @@ private slots:
                 QVERIFY(axis);
                 const QStringList labels = axis->categoriesLabels();
                 QVERIFY(labels.size() >= 1 &&
-                        labels.size() <= (a == panel.axisX(PlotPanel::Plot(p)) ? 3 : 5));
+                        labels.size() <= (a == panel.axisX(PlotPanel::Plot(p)) ? 3 : 4));
                 for (const QString& l : labels) {
                     QVERIFY2(!l.contains("e-1") || std::abs(l.toDouble()) > 1e-12, qPrintable(l));
                     QVERIFY(l.size() <= 8);
