@@ -294,6 +294,9 @@ void MainWindow::buildRunBar(QMenu* run) {
     bar->addSeparator();
     readout_ = new QLabel(bar);
     readout_->setObjectName("readout");
+    // Wide enough for the longest read-out: a toolbar does not grow a widget when its text does.
+    readout_->setMinimumWidth(readout_->fontMetrics().horizontalAdvance(
+        QStringLiteral("γ = -0.00123456   ← backward;  Run stops at γ = -0.00123456")));
     readout_->setToolTip(tr("The strain shown, the direction of Step and Run (Reverse flips "
                             "it), and where a Run stops"));
     bar->addWidget(readout_);

@@ -14,6 +14,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -244,6 +245,9 @@ private slots:
         action(*w, "Step")->trigger();
         QVERIFY(waitForFrame(*w, 1));
         QVERIFY2(w->readoutText().contains("γ = -0.0001"), qPrintable(w->readoutText()));
+        // Shown whole: the toolbar gives the label the width of its text.
+        const auto* label = w->findChild<QLabel*>("readout");
+        QVERIFY(label->width() >= label->fontMetrics().horizontalAdvance(label->text()));
     }
 
     // The inspector follows the frame shown, and the picked disk is ringed in the view.
