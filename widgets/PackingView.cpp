@@ -25,6 +25,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkProperty2D.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkShaderProperty.h>
@@ -38,6 +39,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <tuple>
@@ -78,6 +80,7 @@ constexpr Rgb kAdded{0, 170, 60};
 constexpr Rgb kRemoved{230, 20, 20};
 constexpr Rgb kOverlay{110, 40, 170};
 constexpr Rgb kArrow{20, 90, 220};
+constexpr Rgb kHighlight{230, 0, 160}; ///< the ring around the disks picked
 constexpr double kImageLightening = 0.6;
 constexpr double kContactMaxWidth = 0.15;  ///< at the largest force
 constexpr double kContactMinWidth = 0.03;  ///< floor of the width, and rattler contacts
@@ -566,11 +569,14 @@ struct PackingView::Impl {
     PackingView* q;
     vtkNew<WidgetRenderWindow> window;
     vtkNew<vtkRenderer> renderer;
+    vtkNew<vtkRenderer> legend; ///< the colour bar's strip, drawn over the scene
     vtkNew<vtkScalarBarActor> colorBar;
     vtkNew<vtkLookupTable> lut;
 
     std::unique_ptr<DiskLayer> disks;
     std::unique_ptr<Layer> cellOutline, added, removed, overlayDisks, overlayContacts, arrows;
+    std::unique_ptr<Layer> highlight;
+    std::vector<int> highlighted; ///< the disks ringed (picked)
     // The contact network: quads of the contact's width, or one-pixel lines for contacts drawn
     // narrower than kContactLinePixels (what a quad that thin rasterizes to anyway, at half the
     // primitives: under llvmpipe a thin quad costs its two triangles over its whole length).
@@ -612,8 +618,10 @@ struct PackingView::Impl {
     void rebuildArrows();
     void rebuildChanges();
     void rebuildOverlay();
+    void rebuildHighlight();
     void updateImages();
-    void updateColorBar(double lo, double hi, const std::vector<int>& categories);
+    void updateColorBar(double lo, double hi, bool uniform, const std::vector<int>& categories);
+    void showLegend(bool show);
 
     double contactHalfWidth(const FrameContact& c) const;
     double minimumContactHalfWidth() const;
@@ -678,14 +686,26 @@ PackingView::Impl::Impl(PackingView* owner) : q(owner) {
     arrows = std::make_unique<Layer>(
         renderer, 6, std::vector<std::vector<int>>{{0, 1, 2}, {3, 4, 5}}, false, 0.6);
     arrows->setColor(kArrow);
+    highlight = std::make_unique<Layer>(renderer, 2, linePattern, true, 0.7);
+    highlight->setColor(kHighlight);
+    highlight->setLineWidth(3);
 
     colorBar->SetLookupTable(lut);
     colorBar->SetOrientationToVertical();
-    colorBar->SetPosition(1.0 - kLegendFraction + 0.02, 0.1);
-    colorBar->SetWidth(kLegendFraction - 0.04);
+    // The bar has a renderer of its own over the strip that the fit keeps free for it: the strip
+    // is cleared there, so what the scene draws in it (zoomed, panned, periodic images) goes
+    // under the bar rather than through it.
+    legend->SetViewport(1.0 - kLegendFraction, 0, 1, 1);
+    legend->SetBackground(kBackground.r / 255.0, kBackground.g / 255.0, kBackground.b / 255.0);
+    legend->SetBackgroundAlpha(1.0);
+    legend->SetDraw(false);
+    window->AddRenderer(legend);
+    colorBar->SetPosition(0.08, 0.1);
+    colorBar->SetWidth(0.84);
     colorBar->SetHeight(0.8);
     colorBar->SetNumberOfLabels(5);
     colorBar->SetLabelFormat("%-#6.3g");
+    colorBar->SetBarRatio(0.3); // more of the strip for the labels
     for (vtkTextProperty* t : {colorBar->GetTitleTextProperty(), colorBar->GetLabelTextProperty(),
                                colorBar->GetAnnotationTextProperty()}) {
         t->SetColor(0, 0, 0);
@@ -694,22 +714,28 @@ PackingView::Impl::Impl(PackingView* owner) : q(owner) {
         t->BoldOff();
     }
     colorBar->VisibilityOff();
-    renderer->AddActor2D(colorBar);
+    legend->AddActor2D(colorBar);
+}
+
+void PackingView::Impl::showLegend(bool show) {
+    colorBar->SetVisibility(show);
+    legend->SetDraw(show);
 }
 
 void PackingView::Impl::rebuildAll() {
     if (!frame || frame->size() == 0) {
         disks->resize(0);
         disks->commitGeometry();
-        for (Layer* l : {cellOutline.get(), contacts.get(), contactLines.get(),
-                         rattlerContacts.get(), rattlerContactLines.get(), added.get(),
-                         removed.get(), overlayDisks.get(), overlayContacts.get(), arrows.get()}) {
+        for (Layer* l :
+             {cellOutline.get(), contacts.get(), contactLines.get(), rattlerContacts.get(),
+              rattlerContactLines.get(), added.get(), removed.get(), overlayDisks.get(),
+              overlayContacts.get(), arrows.get(), highlight.get()}) {
             l->resize(0);
             l->commit();
         }
         wrapped.clear();
         addedCount = removedCount = overlayDiskCount = overlayContactCount = 0;
-        colorBar->VisibilityOff();
+        showLegend(false);
         updateImages();
         refit();
         return;
@@ -727,6 +753,7 @@ void PackingView::Impl::rebuildAll() {
     rebuildArrows();
     rebuildChanges();
     rebuildOverlay();
+    rebuildHighlight();
     updateImages();
 }
 
@@ -766,6 +793,7 @@ void PackingView::Impl::rebuildColors() {
         anyMobile = !isRattler(i);
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     std::vector<int> categories;
+    bool uniform = false; ///< one value over the disks coloured
     if (coloring != DiskColoring::Uniform) {
         for (int i = 0; i < n; ++i) {
             if (anyMobile && isRattler(i))
@@ -778,7 +806,8 @@ void PackingView::Impl::rebuildColors() {
         }
         std::sort(categories.begin(), categories.end());
         categories.erase(std::unique(categories.begin(), categories.end()), categories.end());
-        if (!(hi > lo)) { // one value: a small range around it
+        uniform = !(hi > lo);
+        if (uniform) { // one value: a small range around it
             const double pad = std::max(std::abs(lo) * 1e-3, 1e-12);
             lo -= pad;
             hi += pad;
@@ -804,12 +833,13 @@ void PackingView::Impl::rebuildColors() {
         return kDisk;
     };
     disks->setColors(colorOf);
-    updateColorBar(lo, hi, categories);
+    updateColorBar(lo, hi, uniform, categories);
 }
 
-void PackingView::Impl::updateColorBar(double lo, double hi, const std::vector<int>& categories) {
+void PackingView::Impl::updateColorBar(double lo, double hi, bool uniform,
+                                       const std::vector<int>& categories) {
     if (coloring == DiskColoring::Uniform) {
-        colorBar->VisibilityOff();
+        showLegend(false);
         return;
     }
     // The legend is laid out again (text included) only when what it shows changes.
@@ -834,20 +864,26 @@ void PackingView::Impl::updateColorBar(double lo, double hi, const std::vector<i
         colorBar->SetTitle("contacts");
     } else {
         lut->IndexedLookupOff();
-        const int m = 256;
+        // A uniform field: the one colour every disk has (the middle of the map).
+        const int m = uniform ? 1 : 256;
         lut->SetNumberOfTableValues(m);
         for (int k = 0; k < m; ++k) {
-            const double t = double(k) / (m - 1);
+            const double t = m > 1 ? double(k) / (m - 1) : 0.5;
             const Rgb c =
                 coloring == DiskColoring::Size ? packing::viridis(t) : packing::yellowOrangeRed(t);
             lut->SetTableValue(k, c.r / 255.0, c.g / 255.0, c.b / 255.0, 1.0);
         }
         lut->SetTableRange(lo, hi);
         colorBar->DrawAnnotationsOff();
-        colorBar->SetTitle(coloring == DiskColoring::Size ? "diameter" : "pressure");
+        // A uniform field has one value: it is said in the title, not as five equal ticks.
+        const std::string name = coloring == DiskColoring::Size ? "diameter" : "pressure";
+        char value[32];
+        std::snprintf(value, sizeof value, "%.6g", (lo + hi) / 2);
+        colorBar->SetDrawTickLabels(!uniform);
+        colorBar->SetTitle(uniform ? (name + "\n" + value + "\n(uniform)").c_str() : name.c_str());
     }
     lut->Modified();
-    colorBar->VisibilityOn();
+    showLegend(true);
 }
 
 void PackingView::Impl::rebuildCell() {
@@ -1086,6 +1122,26 @@ void PackingView::Impl::rebuildOverlay() {
     overlayContacts->commit();
 }
 
+void PackingView::Impl::rebuildHighlight() {
+    // A full circle just outside each picked disk's outline, where that disk is drawn.
+    constexpr int sides = packing::circleSides;
+    std::vector<int> shown;
+    for (const int i : highlighted)
+        if (frame && i >= 0 && i < frame->size())
+            shown.push_back(i);
+    highlight->resize(static_cast<int>(shown.size()) * sides);
+    float* p = highlight->points();
+    for (const int i : shown) {
+        const double r = frame->diameter[i] / 2 + 2 * worldPerPixel();
+        for (int k = 0; k < sides; ++k) {
+            const int next = (k + 1) % sides;
+            p = put(p, wrapped[i].x + r * rimCos[k], wrapped[i].y + r * rimSin[k]);
+            p = put(p, wrapped[i].x + r * rimCos[next], wrapped[i].y + r * rimSin[next]);
+        }
+    }
+    highlight->commit();
+}
+
 void PackingView::Impl::updateImages() {
     const bool show = showImages && frame && frame->size() > 0;
     disks->showImages(show, cell);
@@ -1205,6 +1261,24 @@ void PackingView::setOverlay(FramePtr other) {
 
 FramePtr PackingView::overlay() const {
     return d->overlay;
+}
+
+void PackingView::setHighlight(std::vector<int> disks) {
+    d->highlighted = std::move(disks);
+    if (d->frame)
+        d->rebuildHighlight();
+    update();
+}
+
+int PackingView::drawnHighlights() const {
+    int n = 0;
+    for (const int i : d->highlighted)
+        n += d->frame && i >= 0 && i < d->frame->size();
+    return n;
+}
+
+QColor PackingView::highlightColor() {
+    return toQColor(kHighlight);
 }
 
 void PackingView::setColoring(DiskColoring coloring) {
@@ -1497,6 +1571,17 @@ int PackingView::drawnImageCopies() const {
 }
 bool PackingView::colorBarVisible() const {
     return d->colorBar->GetVisibility();
+}
+
+QString PackingView::colorBarTitle() const {
+    return QString::fromUtf8(d->colorBar->GetTitle() ? d->colorBar->GetTitle() : "");
+}
+
+int PackingView::colorBarTickLabels() const {
+    if (!d->colorBar->GetVisibility() || !d->colorBar->GetDrawTickLabels() ||
+        d->colorBar->GetLookupTable()->GetIndexedLookup())
+        return 0;
+    return d->colorBar->GetNumberOfLabels();
 }
 QColor PackingView::uniformDiskColor() {
     return toQColor(kDisk);
