@@ -87,7 +87,8 @@ private:
             const double h = direction * (last ? remaining : dq);
             Side<Real> next;
             if (!minimized(Side<Real>{protocol_.state(), protocol_.record()}, h, next))
-                return stop("minimization failed: " + toString(next.record.status));
+                return cancelled() ? cancel()
+                                   : stop("minimization failed: " + toString(next.record.status));
             const bool changed = next.record.network != protocol_.record().network;
             if (s_.adaptive && !changed) {
                 const double error = predictionError(next, h);
