@@ -8,9 +8,20 @@ add_library(jamscope_core STATIC
   io/ExtendedXyzFile.cpp
   io/FrameImage.cpp
   io/H5mdFile.cpp
+  io/LandscapeFile.cpp
   io/PackingFile.cpp
   io/ScratchFile.cpp
   io/TrajectoryFile.cpp
+  landscape/BoundaryLines.cpp
+  landscape/Boundaries.cpp
+  landscape/Column.cpp
+  landscape/Families.cpp
+  landscape/Landscape.cpp
+  landscape/LandscapeAnalysis.cpp
+  landscape/LandscapePreset.cpp
+  landscape/LandscapeSpec.cpp
+  landscape/ParallelFor.cpp
+  landscape/StrainSensitivity.cpp
   minimization/FireMinimizer.cpp
   minimization/LinearResponse.cpp
   minimization/Minimizer.cpp
