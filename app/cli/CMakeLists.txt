@@ -3,6 +3,8 @@ add_executable(jamscope-cli
   Arguments.cpp
   ConvertCommand.cpp
   GenerateCommand.cpp
+  LandscapeCommand.cpp
+  LandscapeReport.cpp
   MeasureCommand.cpp
   MinimizeCommand.cpp
   StrainCommand.cpp

@@ -16,6 +16,7 @@ int measureCommand(const std::vector<std::string>& args);
 int minimizeCommand(const std::vector<std::string>& args);
 int convertCommand(const std::vector<std::string>& args);
 int strainCommand(const std::vector<std::string>& args);
+int landscapeCommand(const std::vector<std::string>& args);
 
 /// Set by SIGINT; long computations poll it and stop cleanly.
 struct Interrupt {

@@ -18,6 +18,7 @@ Commands:
   minimize   minimize the energy of a packing at fixed box
   convert    convert between H5MD (.h5) and extended XYZ (.xyz)
   strain     apply a quasistatic deformation; find and classify every contact change
+  landscape  the phi-strain landscape of a packing: families, point and jump lines
 
 Run 'jamscope-cli COMMAND --help' for the options of a command.
 Exit codes: 0 ok, 1 system failure, 2 bad usage or input, 3 not converged (output written),
@@ -67,6 +68,8 @@ int main(int argc, char** argv) {
             return convertCommand(args);
         if (command == "strain")
             return strainCommand(args);
+        if (command == "landscape")
+            return landscapeCommand(args);
         std::cerr << "jamscope-cli: unknown command '" << command << "'\n\n" << usage;
         return BadUsage;
     } catch (const UsageError& e) {
