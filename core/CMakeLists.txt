@@ -21,6 +21,7 @@ add_library(jamscope_core STATIC
   landscape/LandscapePreset.cpp
   landscape/LandscapeSpec.cpp
   landscape/ParallelFor.cpp
+  landscape/Seam.cpp
   landscape/StrainSensitivity.cpp
   minimization/FireMinimizer.cpp
   minimization/LinearResponse.cpp

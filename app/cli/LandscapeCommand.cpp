@@ -62,24 +62,30 @@ std::string duration(double s) {
 }
 
 /// The stderr progress line: rewritten in place on a terminal (at most ten times a second), one
-/// line per 10% in a log.
+/// line per 10% in a log. Columns and then seams (the crossings between columns) are counted.
 class Progress {
 public:
-    Progress(int columns, int rows, int done) : columns_(columns), rows_(rows), before_(done) {}
-    void column(int done) {
+    template <class Real>
+    explicit Progress(const Landscape<Real>& ls)
+        : columns_(ls.spec.strainAxis.count), seams_(static_cast<int>(ls.seams.size())),
+          rows_(ls.spec.phiAxis.count), before_(ls.finishedColumns()) {}
+    template <class Real>
+    void update(const Landscape<Real>& ls) {
+        const int columns = ls.finishedColumns(), seams = ls.finishedSeams();
         const bool terminal = isatty(STDERR_FILENO);
-        const int decile = 10 * done / columns_;
-        if (terminal ? seconds(last_) < 0.1 && done < columns_ : decile == decile_)
+        // Columns are most of the work: they count for 90%.
+        const double done = (0.9 * columns) / columns_ + (seams_ ? 0.1 * seams / seams_ : 0.1);
+        const int decile = static_cast<int>(10 * done);
+        if (terminal ? seconds(last_) < 0.1 && done < 1 : decile == decile_)
             return;
         last_ = Clock::now();
         decile_ = decile;
         const double t = seconds(start_);
-        const long cells = long(done - before_) * rows_;
-        const double left = done > before_ ? t * (columns_ - done) / (done - before_) : 0;
-        char b[160];
-        std::snprintf(b, sizeof b, "landscape: %d/%d columns (%d%%), %.3g ms per cell, %s left",
-                      done, columns_, 100 * done / columns_, cells > 0 ? 1e3 * t / cells : 0.0,
-                      duration(left).c_str());
+        const long cells = long(columns - before_) * rows_;
+        char b[200];
+        std::snprintf(b, sizeof b, "landscape: %d/%d columns, %d/%d seams (%d%%), %.3g ms per cell",
+                      columns, columns_, seams, seams_, static_cast<int>(100 * done),
+                      cells > 0 ? 1e3 * t / cells : 0.0);
         std::cerr << (terminal ? "\r" : "") << b << (terminal ? "   " : "\n") << std::flush;
     }
     void end() const {
@@ -89,7 +95,7 @@ public:
     double elapsed() const { return seconds(start_); }
 
 private:
-    int columns_, rows_, before_;
+    int columns_, seams_, rows_, before_;
     int decile_ = -1;
     Clock::time_point start_ = Clock::now(), last_ = start_ - std::chrono::seconds(1);
 };
@@ -182,26 +188,36 @@ template <class Real>
 int compute(const Request& r) {
     Landscape<Real> ls = startOrResume<Real>(r);
     const int before = ls.finishedColumns();
-    Progress progress(ls.spec.strainAxis.count, ls.spec.phiAxis.count, before);
+    Progress progress(ls);
     auto lastWrite = Clock::now();
-    ComputeSettings<Real> settings;
-    settings.threads = r.threads;
-    settings.cancel = Interrupt::flag();
-    settings.onColumn = [&](const Landscape<Real>& now, const ColumnResult<Real>&) {
-        progress.column(now.finishedColumns());
+    auto checkpoint = [&](const Landscape<Real>& now) {
+        progress.update(now);
         if (seconds(lastWrite) >= r.checkpoint && !now.complete()) {
             writeLandscape(r.out, now, analyzeLandscape(now));
             lastWrite = Clock::now();
         }
     };
+    ComputeSettings<Real> settings;
+    settings.threads = r.threads;
+    settings.cancel = Interrupt::flag();
+    settings.onColumn = [&](const Landscape<Real>& now, const ColumnResult<Real>&) {
+        checkpoint(now);
+    };
+    settings.onSeam = [&](const Landscape<Real>& now, const SeamResult&) { checkpoint(now); };
     computeLandscape(ls, settings);
     progress.end();
     const LandscapeAnalysis analysis = analyzeLandscape(ls);
     writeLandscape(r.out, ls, analysis);
     const LandscapeSummary s = summaryOf(r.out, ls);
-    int failed = 0;
+    std::vector<std::string> failures;
     for (const auto& c : ls.columns)
-        failed += c.finished && !c.stopReason.empty() ? 1 : 0;
+        if (c.finished && !c.stopReason.empty())
+            failures.push_back("column " + std::to_string(c.index) + ": " + c.stopReason);
+    for (const auto& seam : ls.seams)
+        for (const auto& c : seam.crossings)
+            if (!c.stopReason.empty())
+                failures.push_back("seam " + std::to_string(seam.index) + ", row " +
+                                   std::to_string(c.row) + ": " + c.stopReason);
     std::cout << "landscape: " << toString(ls.spec.strain) << ", " << ls.spec.strainAxis.count
               << " x " << ls.spec.phiAxis.count << " cells, " << s.finishedColumns << "/"
               << ls.spec.strainAxis.count << " columns (" << s.finishedColumns - before
@@ -211,15 +227,14 @@ int compute(const Request& r) {
               << " merges, " << s.events << " located changes (" << s.pointEvents << " point, "
               << s.jumpEvents << " jump); wrote " << r.out << '\n';
     if (!ls.complete()) {
-        std::cerr << "landscape: interrupted; the " << s.finishedColumns
-                  << " finished columns are written (continue with --resume)\n";
+        std::cerr << "landscape: interrupted; the " << s.finishedColumns << " finished columns and "
+                  << ls.finishedSeams() << " finished seams are written (continue with --resume)\n";
         return Interrupted;
     }
-    if (failed > 0) {
-        std::cerr << "landscape: " << failed << " columns stopped early:";
-        for (const auto& c : ls.columns)
-            if (!c.stopReason.empty())
-                std::cerr << "\n  column " << c.index << ": " << c.stopReason;
+    if (!failures.empty()) {
+        std::cerr << "landscape: " << failures.size() << " runs stopped early:";
+        for (const auto& f : failures)
+            std::cerr << "\n  " << f;
         std::cerr << '\n';
         return NotConverged;
     }

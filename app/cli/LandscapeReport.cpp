@@ -86,8 +86,9 @@ std::string familiesText(const LandscapeSummary& s, const LandscapeAnalysis& a) 
     for (const MergePoint& m : a.merges)
         o << "  family " << m.family << " between " << m.familyA << " and " << m.familyB
           << ": tip at " << q << " = " << fixed(m.strain, 5) << ", phi = " << fixed(m.phi, 5)
-          << ", p = " << sci(m.pressure) << "; width " << sci(m.widthAtZeroPressure) << " + "
-          << sci(m.widthPerPressure) << " p over " << m.rows << " rows\n";
+          << ", p = " << sci(m.pressure) << "; narrowest " << sci(m.lowestWidth)
+          << " at p = " << sci(m.lowestPressure) << ", width " << sci(m.widthAtZeroPressure)
+          << " + " << sci(m.widthPerPressure) << " p near p = 0 (" << m.rows << " rows)\n";
     return o.str();
 }
 

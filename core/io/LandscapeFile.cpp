@@ -251,44 +251,95 @@ void writeNetworks(hid_t root, const LandscapeAnalysis& a) {
     putPairLists(networks, "offset", "contacts", lists);
 }
 
+/// A table of located changes: their coordinate (named `at`: phi along a column, the strain along a
+/// seam), bracket, type, dU, dG, displacement excess, and the contacts added and removed.
+void putChanges(hid_t group, const std::string& at,
+                const std::vector<const ContactChange*>& changes) {
+    std::vector<int> type;
+    std::vector<double> where, bracket, dEnergy, dModulus, excess;
+    std::vector<const std::vector<PairImage>*> added, removed;
+    for (const ContactChange* c : changes) {
+        type.push_back(static_cast<int>(c->type));
+        where.push_back(c->strain);
+        bracket.insert(bracket.end(), {c->bracketLow, c->bracketHigh});
+        dEnergy.push_back(c->dEnergy);
+        dModulus.push_back(c->dModulus);
+        excess.push_back(c->displacementExcess);
+        added.push_back(&c->added);
+        removed.push_back(&c->removed);
+    }
+    put(group, "type", type);
+    put(group, at, where);
+    put(group, "bracket", bracket, {where.size(), 2});
+    put(group, "d_energy", dEnergy);
+    put(group, "d_modulus", dModulus);
+    put(group, "displacement_excess", excess);
+    putPairLists(group, "added_offset", "added", added);
+    putPairLists(group, "removed_offset", "removed", removed);
+}
+
 template <class Real>
 void writeEvents(hid_t root, const Landscape<Real>& ls, const LandscapeAnalysis& a) {
     const Group events = hdf5::createGroup(root, "events");
-    std::vector<int> column, cell, type, before, after;
-    std::vector<double> phi, bracket, dEnergy, dModulus, excess, pressure;
-    std::vector<const std::vector<PairImage>*> added, removed;
+    std::vector<int> column, cell, before, after;
+    std::vector<double> pressure;
+    std::vector<const ContactChange*> changes;
     for (const auto& c : ls.columns) {
         if (!c.finished)
             continue;
         for (const ColumnEvent& e : c.events) {
             column.push_back(c.index);
             cell.push_back(e.cell);
-            type.push_back(static_cast<int>(e.change.type));
             before.push_back(a.networkIndex(*e.before));
             after.push_back(a.networkIndex(*e.after));
-            phi.push_back(e.change.strain);
-            bracket.insert(bracket.end(), {e.change.bracketLow, e.change.bracketHigh});
-            dEnergy.push_back(e.change.dEnergy);
-            dModulus.push_back(e.change.dModulus);
-            excess.push_back(e.change.displacementExcess);
             pressure.push_back(e.pressure);
-            added.push_back(&e.change.added);
-            removed.push_back(&e.change.removed);
+            changes.push_back(&e.change);
         }
     }
     put(events, "column", column);
     put(events, "cell", cell);
-    put(events, "type", type);
     put(events, "network_before", before);
     put(events, "network_after", after);
-    put(events, "phi", phi);
-    put(events, "bracket", bracket, {phi.size(), 2});
-    put(events, "d_energy", dEnergy);
-    put(events, "d_modulus", dModulus);
-    put(events, "displacement_excess", excess);
     put(events, "pressure", pressure);
-    putPairLists(events, "added_offset", "added", added);
-    putPairLists(events, "removed_offset", "removed", removed);
+    putChanges(events, "phi", changes);
+}
+
+template <class Real>
+void writeSeams(hid_t root, const Landscape<Real>& ls) {
+    const Group seams = hdf5::createGroup(root, "seams");
+    std::vector<int> finished, crossingOffset{0}, row, fromRight, reaches, changeOffset{0};
+    std::vector<std::uint64_t> minimizations;
+    std::vector<std::string> reason;
+    std::vector<double> residuals;
+    std::vector<const ContactChange*> changes;
+    for (const SeamResult& seam : ls.seams) {
+        finished.push_back(seam.finished ? 1 : 0);
+        minimizations.push_back(seam.finished ? static_cast<std::uint64_t>(seam.minimizations) : 0);
+        if (seam.finished)
+            for (const SeamCrossing& c : seam.crossings) {
+                row.push_back(c.row);
+                fromRight.push_back(c.fromRight ? 1 : 0);
+                reaches.push_back(c.reaches ? 1 : 0);
+                reason.push_back(c.stopReason);
+                residuals.insert(residuals.end(),
+                                 {c.stressResidual, c.pressureResidual, c.displacementResidual});
+                for (const ContactChange& change : c.changes)
+                    changes.push_back(&change);
+                changeOffset.push_back(static_cast<int>(changes.size()));
+            }
+        crossingOffset.push_back(static_cast<int>(row.size()));
+    }
+    put(seams, "finished", finished);
+    put(seams, "minimizations", minimizations);
+    put(seams, "crossing_offset", crossingOffset);
+    put(seams, "row", row);
+    put(seams, "from_right", fromRight);
+    put(seams, "reaches", reaches);
+    putStrings(seams, "stop_reason", reason);
+    put(seams, "residuals", residuals, {row.size(), 3});
+    put(seams, "change_offset", changeOffset);
+    const Group g = hdf5::createGroup(seams, "changes");
+    putChanges(g, "strain", changes);
 }
 
 void writeFamilies(hid_t root, const LandscapeAnalysis& a) {
@@ -324,8 +375,9 @@ void writeFamilies(hid_t root, const LandscapeAnalysis& a) {
 void writeBoundaries(hid_t root, const LandscapeAnalysis& a) {
     const Group g = hdf5::createGroup(root, "boundaries");
     std::vector<int> cell, direction, families, type, events;
-    std::vector<double> residuals;
+    std::vector<double> position, residuals;
     for (const Boundary& b : a.boundaries) {
+        position.push_back(b.position);
         cell.insert(cell.end(), {b.column, b.row});
         direction.push_back(static_cast<int>(b.direction));
         families.insert(families.end(), {b.familyA, b.familyB});
@@ -340,6 +392,7 @@ void writeBoundaries(hid_t root, const LandscapeAnalysis& a) {
     put(g, "families", families, {B, 2});
     put(g, "type", type);
     put(g, "events", events);
+    put(g, "position", position);
     put(g, "residuals", residuals, {B, 3});
 }
 
@@ -370,13 +423,14 @@ void writeMerges(hid_t root, const LandscapeAnalysis& a) {
         families.insert(families.end(), {m.family, m.familyA, m.familyB});
         tip.insert(tip.end(), {m.strain, m.phi, m.pressure});
         rows.push_back(m.rows);
-        width.insert(width.end(), {m.widthAtZeroPressure, m.widthPerPressure});
+        width.insert(width.end(),
+                     {m.lowestWidth, m.lowestPressure, m.widthAtZeroPressure, m.widthPerPressure});
     }
     const std::size_t G = a.merges.size();
     put(g, "families", families, {G, 3});
     put(g, "tip", tip, {G, 3});
     put(g, "rows", rows);
-    put(g, "width", width, {G, 2});
+    put(g, "width", width, {G, 4});
 }
 
 template <class Real>
@@ -394,6 +448,7 @@ std::string fileImage(const std::string& label, const Landscape<Real>& ls,
     writeCells(root, ls, a);
     writeNetworks(root, a);
     writeEvents(root, ls, a);
+    writeSeams(root, ls);
     writeFamilies(root, a);
     writeBoundaries(root, a);
     writeLines(root, a);
@@ -695,24 +750,45 @@ hsize_t tableLength(const Source& s, const std::string& name) {
     return shape[0];
 }
 
+/// Reads a table written by putChanges with n rows (N disks).
+std::vector<ContactChange> getChanges(const Source& s, const std::string& g, const std::string& at,
+                                      hsize_t n, int disks) {
+    const auto type = get<int>(s, g + "type", {n});
+    const auto where = get<double>(s, g + at, {n});
+    const auto bracket = get<double>(s, g + "bracket", {n, 2});
+    const auto dEnergy = get<double>(s, g + "d_energy", {n});
+    const auto dModulus = get<double>(s, g + "d_modulus", {n});
+    const auto excess = get<double>(s, g + "displacement_excess", {n});
+    const auto added = getPairLists(s, g + "added_offset", g + "added", n, disks);
+    const auto removed = getPairLists(s, g + "removed_offset", g + "removed", n, disks);
+    std::vector<ContactChange> out(n);
+    for (hsize_t e = 0; e < n; ++e) {
+        if (type[e] != 0 && type[e] != 1)
+            bad(s.path, "'" + g + "type' entry " + std::to_string(e) + " is neither 0 nor 1");
+        ContactChange& c = out[e];
+        c.type = static_cast<ChangeType>(type[e]);
+        c.strain = where[e];
+        c.bracketLow = bracket[2 * e];
+        c.bracketHigh = bracket[2 * e + 1];
+        c.dEnergy = dEnergy[e];
+        c.dModulus = dModulus[e];
+        c.displacementExcess = excess[e];
+        c.added = added[e];
+        c.removed = removed[e];
+    }
+    return out;
+}
+
 template <class Real>
 void readEvents(const Source& s, Landscape<Real>& ls, const LandscapeAnalysis& a) {
     const std::string g = std::string(kRoot) + "/events/";
     const hsize_t E = tableLength(s, g + "column");
-    const int n = ls.source.size();
     const auto column = get<int>(s, g + "column", {E});
     const auto cell = get<int>(s, g + "cell", {E});
-    const auto type = get<int>(s, g + "type", {E});
     const auto before = get<int>(s, g + "network_before", {E});
     const auto after = get<int>(s, g + "network_after", {E});
-    const auto phi = get<double>(s, g + "phi", {E});
-    const auto bracket = get<double>(s, g + "bracket", {E, 2});
-    const auto dEnergy = get<double>(s, g + "d_energy", {E});
-    const auto dModulus = get<double>(s, g + "d_modulus", {E});
-    const auto excess = get<double>(s, g + "displacement_excess", {E});
     const auto pressure = get<double>(s, g + "pressure", {E});
-    const auto added = getPairLists(s, g + "added_offset", g + "added", E, n);
-    const auto removed = getPairLists(s, g + "removed_offset", g + "removed", E, n);
+    std::vector<ContactChange> changes = getChanges(s, g, "phi", E, ls.source.size());
     std::vector<NetworkPtr> shared;
     for (const auto& net : a.networks)
         shared.push_back(std::make_shared<const std::vector<PairImage>>(net));
@@ -725,26 +801,63 @@ void readEvents(const Source& s, Landscape<Real>& ls, const LandscapeAnalysis& a
             (column[e] < column[e - 1] || (column[e] == column[e - 1] && cell[e] < cell[e - 1])))
             bad(s.path, which + " is out of order (events are stored column by column, along "
                                 "each column)");
-        if (cell[e] < 0 || cell[e] >= a.rows || (type[e] != 0 && type[e] != 1) || before[e] < 0 ||
-            before[e] >= networks || after[e] < 0 || after[e] >= networks)
-            bad(s.path, which + " has a cell, type or network out of range");
+        if (cell[e] < 0 || cell[e] >= a.rows || before[e] < 0 || before[e] >= networks ||
+            after[e] < 0 || after[e] >= networks)
+            bad(s.path, which + " has a cell or network out of range");
         ColumnEvent ev;
         ev.cell = cell[e];
         ev.before = shared[before[e]];
         ev.after = shared[after[e]];
         ev.pressure = pressure[e];
-        ContactChange& c = ev.change;
-        c.strain = phi[e];
-        c.bracketLow = bracket[2 * e];
-        c.bracketHigh = bracket[2 * e + 1];
-        c.type = static_cast<ChangeType>(type[e]);
-        c.added = added[e];
-        c.removed = removed[e];
-        c.dEnergy = dEnergy[e];
-        c.dModulus = dModulus[e];
-        c.displacementExcess = excess[e];
-        c.stepIndex = cell[e];
+        ev.change = std::move(changes[e]);
+        ev.change.stepIndex = cell[e];
         ls.columns[column[e]].events.push_back(std::move(ev));
+    }
+}
+
+template <class Real>
+void readSeams(const Source& s, Landscape<Real>& ls) {
+    const std::string g = std::string(kRoot) + "/seams/";
+    const hsize_t S = ls.spec.strainAxis.count - 1;
+    const auto finished = get<int>(s, g + "finished", {S});
+    const auto minimizations = get<std::uint64_t>(s, g + "minimizations", {S});
+    const auto crossingOffset = get<int>(s, g + "crossing_offset", {S + 1});
+    const hsize_t X = checkOffsets(s, crossingOffset, g + "crossing_offset");
+    const auto row = get<int>(s, g + "row", {X});
+    const auto fromRight = get<int>(s, g + "from_right", {X});
+    const auto reaches = get<int>(s, g + "reaches", {X});
+    const auto reason = getStrings(s, g + "stop_reason", X);
+    const auto residuals = get<double>(s, g + "residuals", {X, 3});
+    const auto changeOffset = get<int>(s, g + "change_offset", {X + 1});
+    const hsize_t Y = checkOffsets(s, changeOffset, g + "change_offset");
+    const std::vector<ContactChange> changes =
+        getChanges(s, g + "changes/", "strain", Y, ls.source.size());
+    ls.seams.resize(S);
+    for (hsize_t j = 0; j < S; ++j) {
+        SeamResult& seam = ls.seams[j];
+        seam.index = static_cast<int>(j);
+        seam.finished = finished[j] == 1;
+        seam.minimizations = static_cast<long>(minimizations[j]);
+        if ((finished[j] != 0 && finished[j] != 1) ||
+            (seam.finished && !(ls.columns[j].finished && ls.columns[j + 1].finished)) ||
+            (!seam.finished && crossingOffset[j + 1] != crossingOffset[j]))
+            bad(s.path, "seam " + std::to_string(j) + " is inconsistent with its columns");
+        for (int x = crossingOffset[j]; x < crossingOffset[j + 1]; ++x) {
+            if (row[x] < 0 || row[x] >= ls.spec.phiAxis.count ||
+                (x > crossingOffset[j] && row[x] <= row[x - 1]))
+                bad(s.path, "seam " + std::to_string(j) + " has a row out of range or order");
+            SeamCrossing c;
+            c.row = row[x];
+            c.fromRight = fromRight[x] != 0;
+            c.reaches = reaches[x] != 0;
+            c.stopReason = reason[x];
+            c.stressResidual = residuals[3 * x];
+            c.pressureResidual = residuals[3 * x + 1];
+            c.displacementResidual = residuals[3 * x + 2];
+            c.changes.assign(changes.begin() + changeOffset[x],
+                             changes.begin() + changeOffset[x + 1]);
+            seam.crossings.push_back(std::move(c));
+        }
     }
 }
 
@@ -805,6 +918,7 @@ void readBoundaries(const Source& s, LandscapeAnalysis& a) {
     const auto families = get<int>(s, g + "families", {B, 2});
     const auto type = get<int>(s, g + "type", {B});
     const auto events = get<int>(s, g + "events", {B});
+    const auto position = get<double>(s, g + "position", {B});
     const auto residuals = get<double>(s, g + "residuals", {B, 3});
     const int F = static_cast<int>(a.families.size());
     for (hsize_t b = 0; b < B; ++b) {
@@ -823,6 +937,7 @@ void readBoundaries(const Source& s, LandscapeAnalysis& a) {
         checkFamily(s, x.familyB, F, "boundary " + std::to_string(b));
         x.type = static_cast<ChangeType>(type[b]);
         x.events = events[b];
+        x.position = position[b];
         x.stressResidual = residuals[3 * b];
         x.pressureResidual = residuals[3 * b + 1];
         x.displacementResidual = residuals[3 * b + 2];
@@ -866,7 +981,7 @@ void readMerges(const Source& s, LandscapeAnalysis& a) {
     const auto families = get<int>(s, g + "families", {G, 3});
     const auto tip = get<double>(s, g + "tip", {G, 3});
     const auto rows = get<int>(s, g + "rows", {G});
-    const auto width = get<double>(s, g + "width", {G, 2});
+    const auto width = get<double>(s, g + "width", {G, 4});
     const int F = static_cast<int>(a.families.size());
     for (hsize_t m = 0; m < G; ++m) {
         MergePoint x;
@@ -880,8 +995,10 @@ void readMerges(const Source& s, LandscapeAnalysis& a) {
         x.phi = tip[3 * m + 1];
         x.pressure = tip[3 * m + 2];
         x.rows = rows[m];
-        x.widthAtZeroPressure = width[2 * m];
-        x.widthPerPressure = width[2 * m + 1];
+        x.lowestWidth = width[4 * m];
+        x.lowestPressure = width[4 * m + 1];
+        x.widthAtZeroPressure = width[4 * m + 2];
+        x.widthPerPressure = width[4 * m + 3];
         a.merges.push_back(x);
     }
 }
@@ -904,6 +1021,7 @@ LandscapeFileContents<Real> readContents(const Source& s) {
     readNetworks(s, a, ls.source.size());
     readCells(s, ls, a);
     readEvents(s, ls, a);
+    readSeams(s, ls);
     readFamilies(s, a);
     readBoundaries(s, a);
     readLines(s, a);

@@ -26,29 +26,39 @@
 //                            contacts_iso, rattlers, status (int: 0 converged, 1 precision floor,
 //                            2 iteration limit, 3 cancelled, 4 unstable), z (double), energy,
 //                            pressure, stress (Sigma_gamma or Sigma_eta), modulus (G along the
-//                            strain at fixed phi), pressure_rate (dp/dq), phi, force_balance, Lx,
+//                            strain at fixed phi), stress_rate (dSigma/dq), pressure_rate (dp/dq),
+//                            phi, force_balance, Lx,
 //                            Ly, gamma, eta (Real); position [C][R][N][2] (Real, not wrapped)
 //   /landscape/networks      [M]: identity (string, 16 hex digits), contact_count (int),
 //                            offset [M + 1] (int) into contacts [K][4] (int: i, j, n1, n2)
 //   /landscape/events        [E], the located changes of every column in column order: column,
-//                            cell (int: between rows cell - 1 and cell), type (int: 0 point,
-//                            1 jump), network_before, network_after (int), phi (midpoint),
-//                            bracket [E][2], d_energy, d_modulus, displacement_excess, pressure
+//                            cell (int: between rows cell - 1 and cell), network_before,
+//                            network_after (int), pressure (double: p just past the change), and
+//                            the change table: type (int: 0 point, 1 jump), phi (midpoint of the
+//                            bracket), bracket [E][2], d_energy, d_modulus, displacement_excess
 //                            (double); added_offset, removed_offset [E + 1] (int) into added,
 //                            removed [K][4] (int: i, j, n1, n2)
+//   /landscape/seams         [S = C - 1], between columns j and j + 1: finished (int),
+//                            minimizations (uint64), crossing_offset [S + 1] into the crossings
+//                            [X]: row, from_right, reaches (int), stop_reason (string),
+//                            residuals [X][3] (double: stress, pressure, displacement),
+//                            change_offset [X + 1] into changes/, a change table as in events with
+//                            `strain` in place of `phi`
 //   /landscape/families      [F]: network, contacts, contacts_iso, cells (int), z, area
 //                            (double), bounds [F][4] (int: column min, max, row min, max),
 //                            pressure_range [F][2] (double); neighbor_offset [F + 1] (int) into
 //                            neighbors [K][3] (int: family (-1 unjammed), point edges, jump edges)
 //   /landscape/boundaries    [B]: cell [B][2] (int: column, row of the first cell), direction
 //                            (int: 0 strain, 1 phi), families [B][2], type, events (int),
+//                            position (double: the strain or phi of the first located change),
 //                            residuals [B][3] (double: stress, pressure, displacement)
 //   /landscape/lines         [L]: families [L][2], type (int), edges [L][3] (int: strain edges,
 //                            phi edges, events), extent [L][4] (double: strain min, max, phi min,
 //                            max), pressure_min (double)
 //   /landscape/merges        [G]: families [G][3] (int: the hyperstatic family, its two isostatic
 //                            neighbours), tip [G][3] (double: strain, phi, p), rows (int),
-//                            width [G][2] (double: w0, w1 of w = w0 + w1 p)
+//                            width [G][4] (double: the narrowest width and its p, w0 and w1 of
+//                            the fit w = w0 + w1 p)
 //
 // A cell's packing is the source's delta, mean diameter, alpha and seed with the cell's box
 // (Lx, Ly, gamma), eta and positions.

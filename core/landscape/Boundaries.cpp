@@ -38,28 +38,27 @@ double largestMotion(const StrainSensitivity<Real>& s) {
     return m;
 }
 
-template <class Real>
-double strainOf(const Landscape<Real>& ls, const Packing<Real>& p) {
-    return static_cast<double>(ls.spec.strain == Protocol::Shear ? p.box.gamma : p.eta);
-}
-
 } // namespace
 
 template <class Real>
-StrainContinuity strainContinuity(const Landscape<Real>& ls, int column, int row) {
-    const Packing<Real> pa = ls.cellPacking(column, row), pb = ls.cellPacking(column + 1, row);
-    const StrainSensitivity<Real> sa = strainSensitivity(pa, ls.spec.strain);
-    const StrainSensitivity<Real> sb = strainSensitivity(pb, ls.spec.strain);
-    const double qa = strainOf(ls, pa), qb = strainOf(ls, pb), w = qb - qa;
+StrainContinuity strainContinuity(const Packing<Real>& pa, const Packing<Real>& pb, bool aJammed,
+                                  bool bJammed, Protocol strain) {
+    const StrainSensitivity<Real> sa = strainSensitivity(pa, strain);
+    const StrainSensitivity<Real> sb = strainSensitivity(pb, strain);
+    auto q = [&](const Packing<Real>& p) {
+        return static_cast<double>(strain == Protocol::Shear ? p.box.gamma : p.eta);
+    };
+    const double qa = q(pa), qb = q(pb), w = qb - qa;
     auto d = [](Real x) { return static_cast<double>(x); };
     StrainContinuity c;
-    c.stress = kinkResidual(d(sa.stress), d(sb.stress), -d(sa.modulus), -d(sb.modulus), w);
+    c.stress = kinkResidual(d(sa.stress), d(sb.stress), d(sa.stressRate), d(sb.stressRate), w);
     c.pressure =
         kinkResidual(d(sa.pressure), d(sb.pressure), d(sa.pressureRate), d(sb.pressureRate), w);
-    if (!ls.cell(column, row).jammed || !ls.cell(column + 1, row).jammed)
+    if (!aJammed || !bJammed)
         return c;
-    const QuasistaticProtocol<Real> view(pa, StateRecord<Real>{},
-                                         strainProtocolSpec(ls.spec, nullptr));
+    ProtocolSpec spec;
+    spec.protocol = strain;
+    const QuasistaticProtocol<Real> view(pa, StateRecord<Real>{}, spec);
     const double excess = displacementExcess(view, pa, recordOf(sa, qa), pb, recordOf(sb, qb));
     const double scale =
         w * std::max(largestMotion(sa), largestMotion(sb)) / static_cast<double>(pa.meanDiameter);
@@ -70,15 +69,27 @@ StrainContinuity strainContinuity(const Landscape<Real>& ls, int column, int row
 
 namespace {
 
-/// The column's located changes between rows k and k + 1, and whether one is a jump.
+/// The column's located changes between rows k and k + 1: their number, the first one's phi,
+/// and whether one is a jump.
 template <class Real>
 void phiBoundary(const ColumnResult<Real>& column, int k, Boundary& b) {
     for (const ColumnEvent& e : column.events)
         if (e.cell == k + 1) {
-            ++b.events;
+            if (b.events++ == 0)
+                b.position = e.change.strain;
             if (e.change.type == ChangeType::Jump)
                 b.type = ChangeType::Jump;
         }
+}
+
+void strainBoundary(const SeamCrossing& c, Boundary& b) {
+    b.type = c.type();
+    b.events = static_cast<int>(c.changes.size());
+    if (!c.changes.empty())
+        b.position = c.changes.front().strain;
+    b.stressResidual = c.stressResidual;
+    b.pressureResidual = c.pressureResidual;
+    b.displacementResidual = c.displacementResidual;
 }
 
 } // namespace
@@ -86,36 +97,41 @@ void phiBoundary(const ColumnResult<Real>& column, int k, Boundary& b) {
 template <class Real>
 void findBoundaries(const Landscape<Real>& ls, LandscapeAnalysis& a) {
     a.boundaries.clear();
-    for (int j = 0; j < a.columns; ++j)
+    const Axis& qs = ls.spec.strainAxis;
+    const Axis& phis = ls.spec.phiAxis;
+    for (int j = 0; j < a.columns; ++j) {
+        // The crossings of the seam to the right, by row.
+        std::vector<const SeamCrossing*> crossing(a.rows, nullptr);
+        if (j + 1 < a.columns && ls.seams[j].finished)
+            for (const SeamCrossing& c : ls.seams[j].crossings)
+                crossing[c.row] = &c;
         for (int k = 0; k < a.rows; ++k) {
             const int here = a.family(j, k);
             if (here == kNotComputed)
                 continue;
-            if (j + 1 < a.columns) {
-                const int right = a.family(j + 1, k);
-                if (right != kNotComputed && right != here) {
-                    Boundary b{j, k, EdgeDirection::Strain, here, right};
-                    const StrainContinuity c = strainContinuity(ls, j, k);
-                    b.stressResidual = c.stress;
-                    b.pressureResidual = c.pressure;
-                    b.displacementResidual = c.displacement;
-                    b.type = c.jump() ? ChangeType::Jump : ChangeType::Point;
-                    a.boundaries.push_back(b);
-                }
+            if (j + 1 < a.columns && crossing[k]) {
+                Boundary b{j, k, EdgeDirection::Strain, here, a.family(j + 1, k)};
+                b.position = qs.value(j) + qs.step / 2;
+                strainBoundary(*crossing[k], b);
+                a.boundaries.push_back(b);
             }
             if (k + 1 < a.rows) {
                 const int up = a.family(j, k + 1);
                 if (up != kNotComputed && up != here) {
                     Boundary b{j, k, EdgeDirection::Phi, here, up};
+                    b.position = phis.value(k) + phis.step / 2;
                     phiBoundary(ls.columns[j], k, b);
                     a.boundaries.push_back(b);
                 }
             }
         }
+    }
 }
 
-template StrainContinuity strainContinuity(const Landscape<double>&, int, int);
-template StrainContinuity strainContinuity(const Landscape<long double>&, int, int);
+template StrainContinuity strainContinuity(const Packing<double>&, const Packing<double>&, bool,
+                                           bool, Protocol);
+template StrainContinuity strainContinuity(const Packing<long double>&, const Packing<long double>&,
+                                           bool, bool, Protocol);
 template void findBoundaries(const Landscape<double>&, LandscapeAnalysis&);
 template void findBoundaries(const Landscape<long double>&, LandscapeAnalysis&);
 

@@ -62,10 +62,10 @@ void traceLines(const Landscape<Real>& ls, LandscapeAnalysis& a) {
     for (std::size_t e = 0; e < edges.size(); ++e) {
         const Boundary& b = edges[e];
         const auto [it, fresh] = lineOf.emplace(parts.root(e), a.lines.size());
-        // The edge's midpoint in the plane.
+        // Where the edge is crossed in the plane.
         const bool alongStrain = b.direction == EdgeDirection::Strain;
-        const double q = qs.value(b.column) + (alongStrain ? qs.step / 2 : 0.0);
-        const double phi = phis.value(b.row) + (alongStrain ? 0.0 : phis.step / 2);
+        const double q = alongStrain ? b.position : qs.value(b.column);
+        const double phi = alongStrain ? phis.value(b.row) : b.position;
         const int j2 = b.column + (alongStrain ? 1 : 0), k2 = b.row + (alongStrain ? 0 : 1);
         double p = std::numeric_limits<double>::infinity();
         for (const auto& [j, k] : {std::make_pair(b.column, b.row), std::make_pair(j2, k2)})
@@ -118,6 +118,33 @@ std::vector<int> pointNeighbors(const LandscapeAnalysis& a, int f) {
     return out;
 }
 
+/// The width of family f in each phi row where it lies between point lines to two isostatic
+/// families: the distance between the located crossings of its left and right boundaries, with the
+/// mean p of its cells in the row.
+template <class Real>
+std::vector<std::pair<double, double>> wedgeRows(const Landscape<Real>& ls,
+                                                 const LandscapeAnalysis& a, int f) {
+    std::map<int, std::vector<const Boundary*>> byRow;
+    for (const Boundary& b : a.boundaries)
+        if (b.direction == EdgeDirection::Strain && (b.familyA == f || b.familyB == f))
+            byRow[b.row].push_back(&b);
+    std::vector<std::pair<double, double>> rows;
+    for (const auto& [k, edges] : byRow) {
+        if (edges.size() != 2 || edges[0]->familyB != f || edges[1]->familyA != f)
+            continue;
+        const Boundary &left = *edges[0], &right = *edges[1];
+        const bool pointLines = left.type == ChangeType::Point && right.type == ChangeType::Point;
+        if (!pointLines || left.familyA < 0 || right.familyB < 0 ||
+            a.families[left.familyA].excess() != 0 || a.families[right.familyB].excess() != 0)
+            continue;
+        double p = 0;
+        for (int j = left.column + 1; j <= right.column; ++j)
+            p += static_cast<double>(ls.cell(j, k).pressure);
+        rows.emplace_back(p / (right.column - left.column), right.position - left.position);
+    }
+    return rows;
+}
+
 } // namespace
 
 template <class Real>
@@ -133,27 +160,22 @@ void findMerges(const Landscape<Real>& ls, LandscapeAnalysis& a) {
         m.familyA = sides[0];
         m.familyB = sides[1];
         m.pressure = std::numeric_limits<double>::infinity();
-        std::vector<std::pair<double, double>> rows;
-        for (int k = family.rowMin; k <= family.rowMax; ++k) {
-            int width = 0;
-            double p = 0;
-            for (int j = family.columnMin; j <= family.columnMax; ++j) {
-                if (a.family(j, k) != f)
-                    continue;
-                ++width;
-                const double pc = static_cast<double>(ls.cell(j, k).pressure);
-                p += pc;
-                if (pc < m.pressure) {
-                    m.pressure = pc;
+        for (int j = family.columnMin; j <= family.columnMax; ++j)
+            for (int k = family.rowMin; k <= family.rowMax; ++k)
+                if (a.family(j, k) == f && ls.cell(j, k).pressure < m.pressure) {
+                    m.pressure = static_cast<double>(ls.cell(j, k).pressure);
                     m.strain = ls.spec.strainAxis.value(j);
                     m.phi = ls.spec.phiAxis.value(k);
                 }
-            }
-            if (width > 0)
-                rows.emplace_back(p / width, width * ls.spec.strainAxis.step);
-        }
+        std::vector<std::pair<double, double>> rows = wedgeRows(ls, a, f);
         m.rows = static_cast<int>(rows.size());
-        fitWidth(rows, m);
+        std::sort(rows.begin(), rows.end());
+        if (!rows.empty()) {
+            m.lowestPressure = rows.front().first;
+            m.lowestWidth = rows.front().second;
+            rows.resize(std::min(rows.size(), std::max<std::size_t>(2, rows.size() / 4)));
+            fitWidth(rows, m);
+        }
         a.merges.push_back(m);
     }
 }

@@ -50,6 +50,7 @@ LandscapeCell<Real> describeCell(const Packing<Real>& p, const StateRecord<Real>
     const StrainSensitivity<Real> s = strainSensitivity(p, spec.strain);
     c.stress = s.stress;
     c.modulus = s.modulus;
+    c.stressRate = s.stressRate;
     c.pressureRate = s.pressureRate;
     c.box = p.box;
     c.eta = p.eta;

@@ -33,6 +33,7 @@ struct LandscapeCell {
     Real energy = 0, pressure = 0;
     Real stress = 0;       ///< Sigma_gamma or Sigma_eta, along the strain at fixed phi
     Real modulus = 0;      ///< G_gamma or G_eta, along the strain at fixed phi
+    Real stressRate = 0;   ///< dSigma/dq along the strain at fixed phi (-G for shear)
     Real pressureRate = 0; ///< dp/dq along the strain at fixed phi
     Real phi = 0, forceBalance = 0;
     MinimizationStatus status = MinimizationStatus::IterationLimit;

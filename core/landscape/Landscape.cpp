@@ -15,6 +15,14 @@ int Landscape<Real>::finishedColumns() const {
 }
 
 template <class Real>
+int Landscape<Real>::finishedSeams() const {
+    int n = 0;
+    for (const auto& s : seams)
+        n += s.finished ? 1 : 0;
+    return n;
+}
+
+template <class Real>
 Packing<Real> Landscape<Real>::cellPacking(int column, int row) const {
     const LandscapeCell<Real>& c = cell(column, row);
     Packing<Real> p = source;
@@ -22,6 +30,29 @@ Packing<Real> Landscape<Real>::cellPacking(int column, int row) const {
     p.eta = c.eta;
     p.positions = c.positions;
     return p;
+}
+
+template <class Real>
+SeamTask<Real> seamTask(const Landscape<Real>& ls, int index) {
+    SeamTask<Real> t;
+    t.index = index;
+    t.spec = ls.spec;
+    const ColumnResult<Real>& a = ls.columns[index];
+    const ColumnResult<Real>& b = ls.columns[index + 1];
+    for (int k = 0; k < ls.spec.phiAxis.count; ++k) {
+        const LandscapeCell<Real>& ca = a.cells[k];
+        const LandscapeCell<Real>& cb = b.cells[k];
+        if (!ca.computed || !cb.computed || (!ca.jammed && !cb.jammed))
+            continue;
+        if (ca.jammed == cb.jammed && *ca.network == *cb.network)
+            continue;
+        t.rows.push_back(k);
+        t.left.push_back(ls.cellPacking(index, k));
+        t.right.push_back(ls.cellPacking(index + 1, k));
+        t.leftJammed.push_back(ca.jammed);
+        t.rightJammed.push_back(cb.jammed);
+    }
+    return t;
 }
 
 namespace {
@@ -67,29 +98,62 @@ Landscape<Real> prepareLandscape(const LandscapeSpec& spec, const Packing<Real>&
     ls.columns.resize(spec.strainAxis.count);
     for (int j = 0; j < spec.strainAxis.count; ++j)
         ls.columns[j].index = j;
+    ls.seams.resize(spec.strainAxis.count - 1);
+    for (int j = 0; j + 1 < spec.strainAxis.count; ++j)
+        ls.seams[j].index = j;
     return ls;
 }
 
-template <class Real>
-void computeLandscape(Landscape<Real>& landscape, const ComputeSettings<Real>& settings) {
-    std::vector<int> todo;
-    for (const auto& c : landscape.columns)
-        if (!c.finished)
-            todo.push_back(c.index);
-    std::mutex store;
-    auto cancelled = [&] { return settings.cancel && settings.cancel->load(); };
+namespace {
+
+/// Runs run(k) for every index in todo on the pool and stores each finished result under one lock.
+template <class Real, class Result, class Run, class Store>
+void runTasks(const std::vector<int>& todo, const ComputeSettings<Real>& settings, Run run,
+              Store store) {
+    std::mutex lock;
     parallelFor(
         static_cast<int>(todo.size()), settings.threads,
         [&](int k) {
-            ColumnResult<Real> result = runColumn(landscape.task(todo[k]), settings.cancel);
+            Result result = run(todo[k]);
             if (!result.finished)
                 return;
-            const std::lock_guard<std::mutex> lock(store);
-            landscape.columns[result.index] = std::move(result);
-            if (settings.onColumn)
-                settings.onColumn(landscape, landscape.columns[todo[k]]);
+            const std::lock_guard<std::mutex> hold(lock);
+            store(std::move(result));
         },
-        cancelled);
+        [&] { return settings.cancel && settings.cancel->load(); });
+}
+
+} // namespace
+
+template <class Real>
+void computeLandscape(Landscape<Real>& ls, const ComputeSettings<Real>& settings) {
+    std::vector<int> columns, seams;
+    for (const auto& c : ls.columns)
+        if (!c.finished)
+            columns.push_back(c.index);
+    runTasks<Real, ColumnResult<Real>>(
+        columns, settings, [&](int j) { return runColumn(ls.task(j), settings.cancel); },
+        [&](ColumnResult<Real> r) {
+            const int j = r.index;
+            ls.columns[j] = std::move(r);
+            if (settings.onColumn)
+                settings.onColumn(ls, ls.columns[j]);
+        });
+    for (const auto& s : ls.seams)
+        if (!s.finished && ls.columns[s.index].finished && ls.columns[s.index + 1].finished)
+            seams.push_back(s.index);
+    // Each seam task is built before the pool starts: the columns do not change any more.
+    std::vector<SeamTask<Real>> tasks(ls.seams.size());
+    for (int j : seams)
+        tasks[j] = seamTask(ls, j);
+    runTasks<Real, SeamResult>(
+        seams, settings, [&](int j) { return runSeam(tasks[j], settings.cancel); },
+        [&](SeamResult r) {
+            const int j = r.index;
+            ls.seams[j] = std::move(r);
+            if (settings.onSeam)
+                settings.onSeam(ls, ls.seams[j]);
+        });
 }
 
 template struct Landscape<double>;
@@ -98,6 +162,8 @@ template Landscape<double> prepareLandscape(const LandscapeSpec&, const Packing<
                                             const std::atomic<bool>*);
 template Landscape<long double> prepareLandscape(const LandscapeSpec&, const Packing<long double>&,
                                                  const std::atomic<bool>*);
+template SeamTask<double> seamTask(const Landscape<double>&, int);
+template SeamTask<long double> seamTask(const Landscape<long double>&, int);
 template void computeLandscape(Landscape<double>&, const ComputeSettings<double>&);
 template void computeLandscape(Landscape<long double>&, const ComputeSettings<long double>&);
 

@@ -11,7 +11,8 @@
 // Boundaries. Every pair of neighbouring computed cells in different classes is a boundary edge.
 // Along phi (one column) its type is that of the column's located changes between the two cells
 // (any jump makes it a jump). Along the strain (two columns at the same phi) the two cells were
-// reached by different paths, and the edge is typed by continuity (landscape/Boundaries.hpp).
+// reached by different paths, and the edge is the seam crossing of its row (landscape/Seam.hpp,
+// landscape/Boundaries.hpp).
 //
 // Lines. A line is a connected chain of boundary edges (edges that share a grid corner) between
 // the same two classes with the same type.
@@ -19,8 +20,8 @@
 // Merges. A hyperstatic family bordered by point lines to two different isostatic families is the
 // window between a contact added and a contact removed (paper Sec. III B, Fig. WidthHyperstatic);
 // its width along the strain shrinks with p and the two lines meet near the jamming line. Each such
-// family gives a merge record: its tip (the cell with the lowest p) and a least-squares fit of its
-// width against p over its phi rows.
+// family gives a merge record: its tip (the cell with the lowest p), its width where it is
+// narrowest, and the width extrapolated to p = 0 (MergePoint).
 #include "landscape/Landscape.hpp"
 #include <map>
 
@@ -56,9 +57,12 @@ struct Boundary {
     EdgeDirection direction = EdgeDirection::Strain;
     int familyA = kUnjammed, familyB = kUnjammed; ///< of the first and the second cell
     ChangeType type = ChangeType::Point;
-    int events = 0; ///< along phi: the located changes between the two cells
-    /// Along the strain: the continuity residuals relative to the grid's resolution
-    /// (landscape/Boundaries.hpp); zero along phi.
+    int events = 0; ///< the located changes between the two cells
+    /// Where the boundary lies: the strain (along the strain) or phi (along phi) of the first
+    /// located change, the midpoint between the cells if none was located.
+    double position = 0;
+    /// Along the strain: the linear-prediction residuals (landscape/Boundaries.hpp); zero along
+    /// phi.
     double stressResidual = 0, pressureResidual = 0, displacementResidual = 0;
 };
 
@@ -74,9 +78,14 @@ struct MergePoint {
     int family = 0;                           ///< the hyperstatic family between the two lines
     int familyA = 0, familyB = 0;             ///< the isostatic families on either side
     double strain = 0, phi = 0, pressure = 0; ///< the family's cell with the lowest p
-    int rows = 0;                             ///< phi rows of the fit
-    double widthAtZeroPressure = 0;           ///< w(p) = w0 + w1 p, width along the strain
-    double widthPerPressure = 0;
+    /// The phi rows in which the family lies between point lines to the two isostatic families,
+    /// and in the one with the lowest p, its width along the strain (the distance between the
+    /// located crossings of the two lines) and that p.
+    int rows = 0;
+    double lowestWidth = 0, lowestPressure = 0;
+    /// w(p) = w0 + w1 p fitted (least squares) to the quarter of those rows with the lowest p
+    /// (at least two): the width extrapolated to p = 0.
+    double widthAtZeroPressure = 0, widthPerPressure = 0;
 };
 
 struct LandscapeAnalysis {

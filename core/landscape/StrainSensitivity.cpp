@@ -21,13 +21,16 @@ StrainSensitivity<Real> strainSensitivity(const Packing<Real>& p, Protocol strai
     out.modulus = s.total / A;
     out.motion = s.motion;
     out.pressure = virialPressure(network.contacts(), p.alpha, A);
-    // Over every contact, as p itself; rattlers do not move in the linear response.
     const StrainRates<Real> area = strainRates(p, Strain::Compression);
     const StrainRates<Real> rates = strainRates(p, q);
     const Real mixed = mixedAffineSecond(network.contacts(), area, rates, p.alpha);
     const AffineDerivatives<Real> xiA =
         affineDerivatives(network.contacts(), area, p.alpha, p.size());
-    out.pressureRate = -(mixed + xiA.xi.dot(s.motion));
+    // p = -(1/2A) sum g.d: the prefactor changes with the area too, d ln A / dq = tr M1 (zero
+    // for shear, the box rescaling of polydispersity strain at fixed phi).
+    out.pressureRate = -(mixed + xiA.xi.dot(s.motion)) - out.pressure * rates.M1.trace();
+    out.stressRate = -out.modulus - out.stress * rates.M1.trace();
+    out.network = network.pairs();
     out.rattler.resize(p.size());
     for (int i = 0; i < p.size(); ++i)
         out.rattler[i] = network.isRattler(i);
