@@ -31,6 +31,7 @@ std::vector<std::pair<const char*, Real LandscapeCell<Real>::*>> realFields() {
             {"pressure", &C::pressure},
             {"stress", &C::stress},
             {"modulus", &C::modulus},
+            {"stress_rate", &C::stressRate},
             {"pressure_rate", &C::pressureRate},
             {"phi", &C::phi},
             {"force_balance", &C::forceBalance},

@@ -19,3 +19,8 @@ target_include_directories(test_trajectory PRIVATE ${HDF5_INCLUDE_DIRS})
 jamscope_add_test(test_frame_history test_frame_history.cpp)
 jamscope_add_test(test_session test_session.cpp)
 jamscope_add_test(test_landscape test_landscape.cpp LandscapeFixtures.hpp Fixtures.hpp)
+jamscope_add_test(test_landscape_file test_landscape_file.cpp LandscapeFixtures.hpp)
+# test_landscape_file damages and forges files with the HDF5 C API.
+target_include_directories(test_landscape_file PRIVATE ${HDF5_INCLUDE_DIRS})
+jamscope_add_test(test_landscape_cli test_landscape_cli.cpp LandscapeFixtures.hpp)
+add_dependencies(test_landscape_cli jamscope-cli)
