@@ -18,3 +18,8 @@ if(TARGET jamscope_window)
   add_executable(jamscope-bench-app bench_app.cpp)
   target_link_libraries(jamscope-bench-app PRIVATE jamscope_window Qt6::Test)
 endif()
+
+# jamscope-bench-landscape: the landscape presets on a window, 1 and 2 threads, and the error of
+# the located lines against a grid twice as fine (docs/benchmarks.md).
+add_executable(jamscope-bench-landscape bench_landscape.cpp)
+target_link_libraries(jamscope-bench-landscape PRIVATE jamscope_core)

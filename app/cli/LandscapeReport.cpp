@@ -148,6 +148,8 @@ std::string familiesJson(const LandscapeSummary& s, const LandscapeAnalysis& a) 
                 .number("phi", m.phi)
                 .number("pressure", m.pressure)
                 .number("rows", m.rows)
+                .number("lowest_width", m.lowestWidth)
+                .number("lowest_width_pressure", m.lowestPressure)
                 .number("width_at_zero_pressure", m.widthAtZeroPressure)
                 .number("width_per_pressure", m.widthPerPressure)
                 .str(false));

@@ -1,0 +1,177 @@
+// jamscope-bench-landscape: the cost of the three landscape presets (resources/landscapes) on a
+// window of each, the speed-up from 1 to 2 threads, and the error of the located lines against
+// the same window computed on a grid twice as fine (half the strain and phi steps).
+//
+// Errors: a change located along a column (a phi line crossing) is compared with the same change
+// (same contacts added and removed) in the fine grid's column at the same strain; a change located
+// along a seam (a strain line crossing) with the same change in the fine grid's row at the same
+// phi. Both are located by bisection to the refinement (1e-9), so their difference measures how
+// much the located lines depend on the grid (the paths differ: steps of D or D/2). The label
+// mismatch is the fraction of coarse cells whose network differs from the fine cell at the same
+// (strain, phi).
+//
+// Usage: jamscope-bench-landscape [--quick]   (prints a Markdown table; --quick: smaller windows)
+#include "io/PackingFile.hpp"
+#include "landscape/LandscapeAnalysis.hpp"
+#include "landscape/LandscapePreset.hpp"
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+using namespace jamscope;
+using Real = double;
+
+namespace {
+
+struct Window {
+    std::string preset;
+    std::string strain, phi; ///< A:B the window; the steps are the preset's
+};
+
+struct Timed {
+    Landscape<Real> landscape;
+    double seconds = 0;
+    long minimizations = 0;
+};
+
+Timed compute(const LandscapeSpec& spec, const Packing<Real>& source, int threads) {
+    const auto t0 = std::chrono::steady_clock::now();
+    Timed t;
+    t.landscape = prepareLandscape(spec, source);
+    ComputeSettings<Real> settings;
+    settings.threads = threads;
+    computeLandscape(t.landscape, settings);
+    t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (const auto& c : t.landscape.columns)
+        t.minimizations += c.minimizations;
+    for (const auto& s : t.landscape.seams)
+        t.minimizations += s.minimizations;
+    return t;
+}
+
+Axis window(const std::string& range, double step) {
+    char d[32];
+    std::snprintf(d, sizeof d, "%.17g", step);
+    return parseAxis(range + ":" + d, "window");
+}
+
+using Key = std::pair<std::vector<PairImage>, std::vector<PairImage>>;
+
+/// The changes located along a list, by their contacts (in order of occurrence for repeats).
+std::multimap<Key, double> byContacts(const std::vector<ContactChange>& changes) {
+    std::multimap<Key, double> m;
+    for (const ContactChange& c : changes)
+        m.emplace(Key{c.added, c.removed}, c.strain);
+    return m;
+}
+
+struct Errors {
+    std::vector<double> phi, strain;
+    int unmatched = 0;
+    long mismatched = 0, cells = 0;
+};
+
+void match(const std::vector<ContactChange>& coarse, const std::vector<ContactChange>& fine,
+           std::vector<double>& out, int& unmatched) {
+    std::multimap<Key, double> f = byContacts(fine);
+    for (const ContactChange& c : coarse) {
+        auto range = f.equal_range(Key{c.added, c.removed});
+        if (range.first == range.second) {
+            ++unmatched;
+            continue;
+        }
+        auto best = range.first;
+        for (auto it = range.first; it != range.second; ++it)
+            if (std::abs(it->second - c.strain) < std::abs(best->second - c.strain))
+                best = it;
+        out.push_back(std::abs(best->second - c.strain));
+        f.erase(best);
+    }
+}
+
+Errors compare(const Landscape<Real>& coarse, const Landscape<Real>& fine) {
+    Errors e;
+    const int C = coarse.spec.strainAxis.count, R = coarse.spec.phiAxis.count;
+    for (int j = 0; j < C; ++j) {
+        std::vector<ContactChange> a, b;
+        for (const auto& ev : coarse.columns[j].events)
+            a.push_back(ev.change);
+        for (const auto& ev : fine.columns[2 * j].events)
+            b.push_back(ev.change);
+        match(a, b, e.phi, e.unmatched);
+        for (int k = 0; k < R; ++k) {
+            ++e.cells;
+            if (*coarse.cell(j, k).network != *fine.cell(2 * j, 2 * k).network)
+                ++e.mismatched;
+        }
+    }
+    // Seam crossings: coarse seam j, row k against fine seams 2j and 2j + 1, row 2k.
+    for (int j = 0; j + 1 < C; ++j)
+        for (const SeamCrossing& x : coarse.seams[j].crossings) {
+            std::vector<ContactChange> b;
+            for (int s : {2 * j, 2 * j + 1})
+                for (const SeamCrossing& y : fine.seams[s].crossings)
+                    if (y.row == 2 * x.row)
+                        b.insert(b.end(), y.changes.begin(), y.changes.end());
+            match(x.changes, b, e.strain, e.unmatched);
+        }
+    return e;
+}
+
+double quantile(std::vector<double> v, double q) {
+    if (v.empty())
+        return 0;
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5))];
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    std::vector<Window> windows;
+    if (quick) {
+        windows.push_back({"gamma-phi", "0.044:0.048", "0.816:0.824"});
+        windows.push_back({"eta-phi", "0.136:0.1375", "0.8120:0.8135"});
+        windows.push_back({"crystal-eta-phi", "0:0.004", "0.907:0.912"});
+    } else {
+        windows.push_back({"gamma-phi", "0.040:0.048", "0.80:0.83"});
+        windows.push_back({"eta-phi", "0.134:0.139", "0.810:0.816"});
+        windows.push_back({"crystal-eta-phi", "0:0.01", "0.907:0.92"});
+    }
+    std::printf(
+        "| preset | window (strain x phi) | cells | 1 thread (s) | 2 threads (s) | speed-up | "
+        "ms per cell (1 thread) | minimizations per cell | fine grid cells | phi lines: "
+        "median / max error | strain lines: median / max error | unmatched | label "
+        "mismatch |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (const Window& w : windows) {
+        const LandscapePreset preset = loadLandscapePreset(w.preset);
+        const Packing<Real> source = readPacking<Real>(preset.packingPath);
+        LandscapeSpec spec = preset.spec;
+        spec.strainAxis = window(w.strain, preset.spec.strainAxis.step);
+        spec.phiAxis = window(w.phi, preset.spec.phiAxis.step);
+        spec.below = std::min(preset.spec.below, spec.phiAxis.start);
+        const Timed one = compute(spec, source, 1);
+        const Timed two = compute(spec, source, 2);
+        LandscapeSpec fineSpec = spec;
+        fineSpec.strainAxis = window(w.strain, spec.strainAxis.step / 2);
+        fineSpec.phiAxis = window(w.phi, spec.phiAxis.step / 2);
+        const Timed fine = compute(fineSpec, source, 2);
+        const Errors e = compare(two.landscape, fine.landscape);
+        const long cells = spec.cellCount();
+        std::printf(
+            "| %s | %s x %s | %ld | %.1f | %.1f | %.2f | %.3f | %.2f | %ld | %.1e / %.1e (%zu) | "
+            "%.1e / %.1e (%zu) | %d | %.2f%% |\n",
+            w.preset.c_str(), w.strain.c_str(), w.phi.c_str(), cells, one.seconds, two.seconds,
+            one.seconds / two.seconds, 1e3 * one.seconds / cells, double(one.minimizations) / cells,
+            fineSpec.cellCount(), quantile(e.phi, 0.5), quantile(e.phi, 1), e.phi.size(),
+            quantile(e.strain, 0.5), quantile(e.strain, 1), e.strain.size(), e.unmatched,
+            100.0 * e.mismatched / e.cells);
+        std::fflush(stdout);
+    }
+}
