@@ -31,8 +31,9 @@ struct Landscape {
         return finishedColumns() == spec.strainAxis.count &&
                finishedSeams() == static_cast<int>(seams.size());
     }
-    /// The exact packing of a computed cell.
+    /// The exact packing of a computed cell (of a finished column).
     Packing<Real> cellPacking(int column, int row) const;
+    /// A cell of a finished column (an unfinished column has no cells yet).
     const LandscapeCell<Real>& cell(int column, int row) const {
         return columns[column].cells[row];
     }

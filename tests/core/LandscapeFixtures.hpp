@@ -54,6 +54,33 @@ inline const jamscope::LandscapeAnalysis& analysis() {
     return a;
 }
 
+/// Equal values, bit for bit (two NaNs are equal: an unstable state has no modulus).
+inline bool sameChange(const jamscope::ContactChange& a, const jamscope::ContactChange& b) {
+    return a.strain == b.strain && a.bracketLow == b.bracketLow && a.bracketHigh == b.bracketHigh &&
+           a.type == b.type && a.added == b.added && a.removed == b.removed &&
+           a.dEnergy == b.dEnergy && a.dModulus == b.dModulus &&
+           a.displacementExcess == b.displacementExcess;
+}
+
+inline bool sameReal(Real a, Real b) {
+    return a == b || (std::isnan(a) && std::isnan(b));
+}
+
+inline bool sameCell(const jamscope::LandscapeCell<Real>& a,
+                     const jamscope::LandscapeCell<Real>& b) {
+    if (a.computed != b.computed)
+        return false;
+    if (!a.computed)
+        return true;
+    return *a.network == *b.network && a.jammed == b.jammed && a.contacts == b.contacts &&
+           a.contactsIso == b.contactsIso && a.rattlers == b.rattlers && a.z == b.z &&
+           a.energy == b.energy && a.pressure == b.pressure && a.stress == b.stress &&
+           sameReal(a.modulus, b.modulus) && sameReal(a.stressRate, b.stressRate) &&
+           sameReal(a.pressureRate, b.pressureRate) && a.phi == b.phi &&
+           a.forceBalance == b.forceBalance && a.status == b.status && a.box == b.box &&
+           a.eta == b.eta && a.positions == b.positions;
+}
+
 inline std::string bytes(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};

@@ -28,22 +28,6 @@ const LandscapeAnalysis& an() {
     return landscapeFixtures::analysis();
 }
 
-bool sameCell(const LandscapeCell<Real>& a, const LandscapeCell<Real>& b) {
-    return a.computed == b.computed && *a.network == *b.network && a.jammed == b.jammed &&
-           a.contacts == b.contacts && a.contactsIso == b.contactsIso && a.rattlers == b.rattlers &&
-           a.z == b.z && a.energy == b.energy && a.pressure == b.pressure && a.stress == b.stress &&
-           (a.modulus == b.modulus || (std::isnan(a.modulus) && std::isnan(b.modulus))) &&
-           a.pressureRate == b.pressureRate && a.phi == b.phi && a.forceBalance == b.forceBalance &&
-           a.status == b.status && a.box == b.box && a.eta == b.eta && a.positions == b.positions;
-}
-
-bool sameChange(const ContactChange& a, const ContactChange& b) {
-    return a.strain == b.strain && a.bracketLow == b.bracketLow && a.bracketHigh == b.bracketHigh &&
-           a.type == b.type && a.added == b.added && a.removed == b.removed &&
-           a.dEnergy == b.dEnergy && a.dModulus == b.dModulus &&
-           a.displacementExcess == b.displacementExcess;
-}
-
 /// The strain run at fixed phi from packing p to strain q; the state reached and the changes.
 RunResult<Real> strainTo(const Packing<Real>& p, double q, QuasistaticProtocol<Real>*& out) {
     static std::unique_ptr<QuasistaticProtocol<Real>> keep;
@@ -246,10 +230,12 @@ private slots:
             QCOMPARE(alone.minimizations, grid.minimizations);
             QCOMPARE(alone.cells.size(), grid.cells.size());
             for (std::size_t k = 0; k < alone.cells.size(); ++k)
-                QVERIFY2(sameCell(alone.cells[k], grid.cells[k]), qPrintable(QString::number(k)));
+                QVERIFY2(landscapeFixtures::sameCell(alone.cells[k], grid.cells[k]),
+                         qPrintable(QString::number(k)));
             QCOMPARE(alone.events.size(), grid.events.size());
             for (std::size_t e = 0; e < alone.events.size(); ++e) {
-                QVERIFY(sameChange(alone.events[e].change, grid.events[e].change));
+                QVERIFY(
+                    landscapeFixtures::sameChange(alone.events[e].change, grid.events[e].change));
                 QCOMPARE(alone.events[e].cell, grid.events[e].cell);
                 QVERIFY(*alone.events[e].after == *grid.events[e].after);
             }

@@ -28,31 +28,6 @@ bool samePacking(const Packing<Real>& a, const Packing<Real>& b) {
            a.delta == b.delta;
 }
 
-bool sameChange(const ContactChange& a, const ContactChange& b) {
-    return a.strain == b.strain && a.bracketLow == b.bracketLow && a.bracketHigh == b.bracketHigh &&
-           a.type == b.type && a.added == b.added && a.removed == b.removed &&
-           a.dEnergy == b.dEnergy && a.dModulus == b.dModulus &&
-           a.displacementExcess == b.displacementExcess;
-}
-
-bool sameReal(Real a, Real b) {
-    return a == b || (std::isnan(a) && std::isnan(b));
-}
-
-bool sameCell(const LandscapeCell<Real>& a, const LandscapeCell<Real>& b) {
-    if (a.computed != b.computed)
-        return false;
-    if (!a.computed)
-        return true;
-    return *a.network == *b.network && a.jammed == b.jammed && a.contacts == b.contacts &&
-           a.contactsIso == b.contactsIso && a.rattlers == b.rattlers && a.z == b.z &&
-           a.energy == b.energy && a.pressure == b.pressure && a.stress == b.stress &&
-           sameReal(a.modulus, b.modulus) && sameReal(a.stressRate, b.stressRate) &&
-           sameReal(a.pressureRate, b.pressureRate) && a.phi == b.phi &&
-           a.forceBalance == b.forceBalance && a.status == b.status && a.box == b.box &&
-           a.eta == b.eta && a.positions == b.positions;
-}
-
 /// Every stored value of two landscapes; a message naming the first difference, or empty.
 QString difference(const Landscape<Real>& a, const Landscape<Real>& b) {
     if (a.spec != b.spec)
@@ -69,12 +44,12 @@ QString difference(const Landscape<Real>& a, const Landscape<Real>& b) {
         if (!ca.finished)
             continue;
         for (std::size_t k = 0; k < ca.cells.size(); ++k)
-            if (!sameCell(ca.cells[k], cb.cells[k]))
+            if (!landscapeFixtures::sameCell(ca.cells[k], cb.cells[k]))
                 return QString("cell %1 %2").arg(j).arg(k);
         if (ca.events.size() != cb.events.size())
             return QString("events of column %1").arg(j);
         for (std::size_t e = 0; e < ca.events.size(); ++e)
-            if (!sameChange(ca.events[e].change, cb.events[e].change) ||
+            if (!landscapeFixtures::sameChange(ca.events[e].change, cb.events[e].change) ||
                 ca.events[e].cell != cb.events[e].cell ||
                 *ca.events[e].before != *cb.events[e].before ||
                 *ca.events[e].after != *cb.events[e].after ||
@@ -97,7 +72,7 @@ QString difference(const Landscape<Real>& a, const Landscape<Real>& b) {
                         xa.displacementResidual == xb.displacementResidual &&
                         xa.changes.size() == xb.changes.size();
             for (std::size_t c = 0; same && c < xa.changes.size(); ++c)
-                same = sameChange(xa.changes[c], xb.changes[c]);
+                same = landscapeFixtures::sameChange(xa.changes[c], xb.changes[c]);
             if (!same)
                 return QString("crossing %1 of seam %2").arg(x).arg(j);
         }
