@@ -15,6 +15,7 @@ add_library(jamscope_core STATIC
   io/LammpsDataFile.cpp
   io/LammpsDumpFile.cpp
   io/ObservableFields.cpp
+  io/LandscapeFile.cpp
   io/PackingFile.cpp
   io/PvdFile.cpp
   io/ScratchFile.cpp
@@ -22,6 +23,17 @@ add_library(jamscope_core STATIC
   io/TrajectoryEvents.cpp
   io/TrajectoryFile.cpp
   io/VtpFile.cpp
+  landscape/BoundaryLines.cpp
+  landscape/Boundaries.cpp
+  landscape/Column.cpp
+  landscape/Families.cpp
+  landscape/Landscape.cpp
+  landscape/LandscapeAnalysis.cpp
+  landscape/LandscapePreset.cpp
+  landscape/LandscapeSpec.cpp
+  landscape/ParallelFor.cpp
+  landscape/Seam.cpp
+  landscape/StrainSensitivity.cpp
   minimization/FireMinimizer.cpp
   minimization/LinearResponse.cpp
   minimization/Minimizer.cpp

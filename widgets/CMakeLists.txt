@@ -3,6 +3,8 @@ add_library(jamscope_widgets STATIC
   PackingGeometry.cpp
   PackingView.cpp
   EventTable.cpp
+  ModulusName.cpp
+  AxisTicks.cpp
   PlotPanel.cpp
   StatusPanel.cpp
   Timeline.cpp

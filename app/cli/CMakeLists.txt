@@ -4,6 +4,8 @@ add_executable(jamscope-cli
   ConvertCommand.cpp
   GenerateCommand.cpp
   InputOptions.cpp
+  LandscapeCommand.cpp
+  LandscapeReport.cpp
   MeasureCommand.cpp
   MinimizeCommand.cpp
   OutputFiles.cpp

@@ -107,8 +107,8 @@ StrainOptions parseOptions(Arguments& a, const std::optional<Preset>& preset) {
                  : preset ? presetValue(*preset, "step", stepRange, preset->step)
                           : 1e-4;
     o.run.refine = a.real("refine", Range::closed(1e-15, 1e-7)).value_or(1e-9);
-    const double defaultTol = spec.ensemble == Ensemble::FixedPressure ? 1e-13 : 1e-14;
-    spec.minimizer.tolerance = a.real("tol", Range::openBelow(0, 1)).value_or(defaultTol);
+    spec.minimizer.tolerance =
+        a.real("tol", Range::openBelow(0, 1)).value_or(paperTolerance(spec.ensemble));
     o.events = a.text("events");
     o.final = a.text("final");
     a.finish();

@@ -19,6 +19,7 @@ Commands:
   minimize   minimize the energy of a packing at fixed box
   convert    convert between file formats by extension: H5MD, extended XYZ, LAMMPS, VTK, CSV
   strain     apply a quasistatic deformation; find and classify every contact change
+  landscape  the phi-strain landscape of a packing: families, point and jump lines
 
 Run 'jamscope-cli COMMAND --help' for the options of a command.
 Every output is checked before the work (a file name, not a folder; a folder that takes it; not
@@ -90,6 +91,8 @@ int main(int argc, char** argv) {
             return convertCommand(args);
         if (command == "strain")
             return strainCommand(args);
+        if (command == "landscape")
+            return landscapeCommand(args);
         std::cerr << "jamscope-cli: unknown command '" << command << "'\n\n" << usage;
         return BadUsage;
     } catch (const UsageError& e) {

@@ -1,18 +1,34 @@
 #include "EngineWorker.hpp"
 #include "Error.hpp"
-#include "protocols/Preset.hpp"
 #include "io/PackingFile.hpp"
+#include "packing/Interaction.hpp"
+#include "protocols/Preset.hpp"
 #include <QMutexLocker>
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 #include <utility>
 
 namespace jamscope {
 
+void ControlChoices::applyTo(SessionSettings& s) const {
+    s.spec.protocol = protocol;
+    s.spec.ensemble = protocol == Protocol::Compression ? Ensemble::FixedPhi : ensemble;
+    s.spec.targetPressure = s.spec.ensemble == Ensemble::FixedPressure ? targetPressure : 0.0;
+    s.spec.minimizer.tolerance = paperTolerance(s.spec.ensemble);
+    s.step = step;
+    s.adaptive = adaptive;
+    s.stopAt = stopAt;
+    s.motion = motion;
+    s.precision = precision;
+}
+
 EngineWorker::EngineWorker(QObject* parent) : QObject(parent) {
     qRegisterMetaType<SessionSettings>();
     qRegisterMetaType<GenerateRequest>();
-    qRegisterMetaType<Precision>();
+    qRegisterMetaType<ControlChoices>();
+    qRegisterMetaType<ErrorKind>();
 }
 
 EngineWorker::~EngineWorker() = default;
@@ -34,7 +50,8 @@ FramePtr EngineWorker::frameAt(long index) {
     } catch (const IoError& e) {
         if (!readReported_.exchange(true))
             emit errorOccurred(
-                QStringLiteral("The session history: %1").arg(QString::fromStdString(e.what())));
+                QStringLiteral("The session history: %1").arg(QString::fromStdString(e.what())),
+                ErrorKind::System);
         return {};
     }
 }
@@ -61,7 +78,8 @@ void EngineWorker::record(const FramePtr& frame) {
             spillReported_.store(true);
             emit errorOccurred(QStringLiteral("The session history could not be spilled to disk: "
                                               "%1; it stays in memory")
-                                   .arg(QString::fromStdString(why)));
+                                   .arg(QString::fromStdString(why)),
+                               ErrorKind::System);
         }
     }
 }
@@ -94,41 +112,78 @@ void EngineWorker::guarded(const char* what, F&& f) {
         f();
     } catch (const Cancelled&) {
         emit message(QStringLiteral("%1 cancelled").arg(what));
+    } catch (const BadInput& e) {
+        emit errorOccurred(QStringLiteral("%1: %2").arg(what, QString::fromStdString(e.what())),
+                           ErrorKind::BadInput);
     } catch (const std::exception& e) {
-        emit errorOccurred(QStringLiteral("%1: %2").arg(what, QString::fromStdString(e.what())));
+        emit errorOccurred(QStringLiteral("%1: %2").arg(what, QString::fromStdString(e.what())),
+                           ErrorKind::System);
     }
 }
 
 void EngineWorker::start(const Packing<long double>& initial, const QString& title) {
-    std::unique_ptr<Session> next = Session::create(precision_, initial, settings_);
+    std::unique_ptr<Session> next = Session::create(initial, settings_);
     session_ = std::move(next);
     clearHistory();
     emit sessionStarted(title);
     publish(session_->current(), true);
 }
 
+void EngineWorker::startAsItIs(const Packing<long double>& p, const QString& title) {
+    // A packing brought in from outside (a file, the generator) is shown as it is: at fixed phi,
+    // where the minimization keeps its box and, if it is in force balance, its disks. Only a
+    // packing out of balance moves, and the note says so. Any other ensemble is the user's choice.
+    SessionSettings s = settings_;
+    s.spec.ensemble = Ensemble::FixedPhi;
+    s.spec.targetPressure = 0;
+    s.spec.minimizer.tolerance = paperTolerance(Ensemble::FixedPhi);
+    s.stopAt = std::numeric_limits<double>::quiet_NaN();
+    s.direction = 1;
+    p.validate();
+    Interaction<long double> interaction;
+    Vector<long double> f;
+    interaction.forces(p, f);
+    const double balance = static_cast<double>(forceBalance(f));
+    const SessionSettings previous = settings_;
+    settings_ = s;
+    try {
+        start(p, title);
+    } catch (...) {
+        settings_ = previous;
+        throw;
+    }
+    emit settingsChanged(settings_);
+    QString note;
+    if (balance > s.spec.minimizer.tolerance)
+        note = QStringLiteral("It was not in force balance (sum |f_i| = %1, above %2): it was "
+                              "minimized at fixed phi, to %3.")
+                   .arg(balance, 0, 'g', 3)
+                   .arg(s.spec.minimizer.tolerance, 0, 'g', 3)
+                   .arg(session_->current()->gradient, 0, 'g', 3);
+    emit packingOpened(title, note);
+}
+
 void EngineWorker::loadPacking(const QString& path) {
-    guarded("Open", [&] {
-        const std::string file = path.toStdString();
-        // The file decides the precision unless the user chose one.
-        const Packing<long double> p = readPacking<long double>(file);
-        start(p, path);
-    });
+    guarded("Open", [&] { startAsItIs(readPacking<long double>(path.toStdString()), path); });
 }
 
 void EngineWorker::loadPreset(const QString& name) {
     guarded("Preset", [&] {
         const Preset preset = jamscope::loadPreset(name.toStdString());
-        SessionSettings s = settings_;
-        s.spec.protocol = preset.protocol;
-        s.spec.ensemble = preset.ensemble;
-        s.spec.targetPressure = preset.pressure;
-        s.spec.minimizer.tolerance = preset.ensemble == Ensemble::FixedPressure ? 1e-13 : 1e-14;
-        s.step = preset.step;
-        s.direction = preset.to >= 0 ? 1 : -1;
-        settings_ = s;
-        start(readPacking<long double>(preset.packingPath), QString::fromStdString(preset.title));
+        const SessionSettings previous = settings_;
+        settings_ = presetSettings(preset, settings_);
+        try {
+            start(readPacking<long double>(preset.packingPath),
+                  QString::fromStdString(preset.title));
+        } catch (...) {
+            settings_ = previous; // the last good session stays, and so do its settings
+            throw;
+        }
+        // Towards the preset's end strain.
+        settings_.direction = preset.to >= session_->strain() ? 1 : -1;
+        session_->configure(settings_);
         emit presetLoaded(name, settings_);
+        emit settingsChanged(settings_);
     });
 }
 
@@ -144,34 +199,46 @@ void EngineWorker::generate(const GenerateRequest& request) {
             JammingSpec spec = request.jamming;
             spec.minimizer.cancel = &pause_;
             p = generateJammed<long double>(spec, [this](const JammingProgress& g) {
-                    emit message(QStringLiteral("Compressing: phi = %1, p = %2")
-                                     .arg(g.phi, 0, 'f', 5)
-                                     .arg(g.pressure, 0, 'g', 3));
+                    emit generationProgress(g.phi, g.pressure);
                 }).packing;
         }
-        start(p, request.crystal ? QStringLiteral("Hexagonal crystal")
-                                 : QStringLiteral("Disordered packing"));
+        startAsItIs(p, request.crystal ? QStringLiteral("Hexagonal crystal")
+                                       : QStringLiteral("Disordered packing"));
     });
     running_.store(false);
     emit busyChanged(false);
 }
 
-void EngineWorker::configure(const SessionSettings& settings, Precision precision) {
+void EngineWorker::configure(const SessionSettings& settings) {
+    apply(settings);
+}
+
+void EngineWorker::choose(const ControlChoices& choices) {
+    SessionSettings s = settings_;
+    choices.applyTo(s);
+    apply(s);
+}
+
+void EngineWorker::apply(const SessionSettings& settings) {
     guarded("Settings", [&] {
-        const bool precisionChanged = precision != precision_;
+        const SessionSettings previous = settings_;
         settings_ = settings;
-        precision_ = precision;
-        if (!session_)
-            return;
-        if (precisionChanged) {
-            start(
-                session_->state(),
-                QStringLiteral("Precision: %1").arg(QString::fromStdString(toString(precision_))));
-            return;
+        try {
+            if (session_ && settings_.precision != previous.precision) {
+                start(session_->state(),
+                      QStringLiteral("Precision: %1")
+                          .arg(QString::fromStdString(toString(settings_.precision))));
+            } else if (session_) {
+                const long before = session_->index();
+                const FramePtr f = session_->configure(settings_);
+                publish(f, f->index != before);
+            }
+        } catch (...) {
+            settings_ = previous;
+            emit settingsChanged(settings_);
+            throw;
         }
-        const long before = session_->index();
-        const FramePtr f = session_->configure(settings_);
-        publish(f, f->index != before);
+        emit settingsChanged(settings_);
     });
 }
 
@@ -184,8 +251,23 @@ void EngineWorker::step() {
         const std::string why =
             session_->advance(target, &pause_, [this](const FramePtr& f) { publish(f, true); });
         if (!why.empty() && why != "cancelled")
-            emit errorOccurred(QStringLiteral("Step stopped: %1").arg(QString::fromStdString(why)));
+            emit errorOccurred(QStringLiteral("Step stopped: %1").arg(QString::fromStdString(why)),
+                               ErrorKind::NotConverged);
     });
+}
+
+void EngineWorker::pace(std::chrono::steady_clock::time_point& last) const {
+    using Clock = std::chrono::steady_clock;
+    const double rate = speedLimit_.load();
+    if (rate > 0) {
+        const Clock::time_point due = last + std::chrono::duration_cast<Clock::duration>(
+                                                 std::chrono::duration<double>(1 / rate));
+        // In short sleeps, so that Pause (or a faster setting) is seen at once.
+        while (!pause_.load() && Clock::now() < due && speedLimit_.load() == rate)
+            std::this_thread::sleep_for(
+                std::min<Clock::duration>(due - Clock::now(), std::chrono::milliseconds(10)));
+    }
+    last = Clock::now();
 }
 
 void EngineWorker::run(double target) {
@@ -195,14 +277,26 @@ void EngineWorker::run(double target) {
     pause_.store(false);
     emit busyChanged(true);
     guarded("Run", [&] {
-        const double end =
-            std::isfinite(target) ? target : session_->strain() + settings_.direction * 1e6;
-        const std::string why =
-            session_->advance(end, &pause_, [this](const FramePtr& f) { publish(f, true); });
+        const double q = session_->strain();
+        const double stop = settings_.stopAt;
+        const bool toStop =
+            !std::isfinite(target) && std::isfinite(stop) &&
+            settings_.direction * (stop - q) > 1e-12 * std::max(1.0, std::abs(stop));
+        const double end = std::isfinite(target) ? target
+                           : toStop              ? stop
+                                                 : q + settings_.direction * 1e6;
+        auto last = std::chrono::steady_clock::now();
+        const std::string why = session_->advance(end, &pause_, [&](const FramePtr& f) {
+            publish(f, true);
+            pace(last);
+        });
         if (why == "cancelled")
             emit message(QStringLiteral("Paused"));
         else if (!why.empty())
-            emit errorOccurred(QStringLiteral("Run stopped: %1").arg(QString::fromStdString(why)));
+            emit errorOccurred(QStringLiteral("Run stopped: %1").arg(QString::fromStdString(why)),
+                               ErrorKind::NotConverged);
+        else if (toStop)
+            emit reachedStop(session_->strain());
     });
     running_.store(false);
     emit busyChanged(false);
@@ -221,6 +315,7 @@ void EngineWorker::reverse() {
     settings_.direction = -settings_.direction;
     if (session_)
         session_->configure(settings_);
+    emit settingsChanged(settings_);
     emit message(settings_.direction > 0 ? QStringLiteral("Straining forward")
                                          : QStringLiteral("Straining backward"));
 }

@@ -9,19 +9,42 @@
 // immutable) to scrub back in time. If the history cannot be spilled, errorOccurred() says so once
 // per session and the frames stay in memory. Pause is not a queued command: pause() sets an atomic
 // flag that the minimizer polls, so a run stops within one minimization step.
-#include "session/Frame.hpp"
-#include "session/FrameHistory.hpp"
 #include "generation/HexagonalCrystal.hpp"
 #include "generation/JammingGenerator.hpp"
+#include "session/Frame.hpp"
+#include "session/FrameHistory.hpp"
 #include "session/Session.hpp"
 #include <QMutex>
 #include <QObject>
 #include <QString>
 #include <atomic>
+#include <chrono>
+#include <limits>
 #include <memory>
 #include <optional>
 
 namespace jamscope {
+
+/// What an error was: what the user gave (a parameter, a file, a preset), a run that did not
+/// converge, or a failure of the system (a file that cannot be written, a full disk).
+enum class ErrorKind { BadInput, NotConverged, System };
+
+/// What the control panel chooses. The worker merges it into its session settings, which it alone
+/// owns: the direction (Reverse), the refinement width and the memory budgets are not the panel's
+/// and are kept.
+struct ControlChoices {
+    Protocol protocol = Protocol::Shear;
+    Ensemble ensemble = Ensemble::FixedPhi;
+    double targetPressure = 1e-4; ///< used at fixed pressure only
+    double step = 1e-4;
+    bool adaptive = false;
+    double stopAt = std::numeric_limits<double>::quiet_NaN(); ///< where a Run stops (NaN: none)
+    bool motion = true;
+    Precision precision = Precision::LongDouble;
+    /// Into these settings: isotropic compression is at fixed phi, and the tolerance is the
+    /// paper's for the ensemble (paperTolerance).
+    void applyTo(SessionSettings& settings) const;
+};
 
 /// What "New packing" asks for: a disordered packing (JammingSpec) or a crystal (CrystalSpec).
 struct GenerateRequest {
@@ -40,6 +63,10 @@ public:
     /// accepted state stays.
     void pause() { pause_.store(true); }
     bool running() const { return running_.load(); }
+    /// Thread-safe: at most this many steps a second during a Run (0: as fast as it computes),
+    /// taking effect at the next step.
+    void setSpeedLimit(double stepsPerSecond) { speedLimit_.store(stepsPerSecond); }
+    double speedLimit() const { return speedLimit_.load(); }
     /// Thread-safe: the newest frame; re-arms frameReady().
     FramePtr takeLatestFrame();
     /// Thread-safe: the lowest index from which a step back cut the history since the last call
@@ -59,9 +86,14 @@ public slots:
     void loadPacking(const QString& path);
     void loadPreset(const QString& name);
     void generate(const jamscope::GenerateRequest& request);
-    void configure(const jamscope::SessionSettings& settings, jamscope::Precision precision);
+    /// Replaces the session settings as a whole (a change of precision restarts the session
+    /// from the current state).
+    void configure(const jamscope::SessionSettings& settings);
+    /// Merges the control panel's choices into the session settings.
+    void choose(const jamscope::ControlChoices& choices);
     void step();
-    /// Steps until paused, or until `target` if it is finite.
+    /// Steps until `target` if it is finite; else to the settings' stopAt if it lies ahead in
+    /// the current direction, else until paused.
     void run(double target);
     void stepBack();
     void reverse();
@@ -72,15 +104,26 @@ public slots:
 signals:
     void frameReady();
     void busyChanged(bool busy);
+    /// The generator's progress during New packing.
+    void generationProgress(double phi, double pressure);
+    /// A Run stopped at the settings' stopAt.
+    void reachedStop(double strain);
     void message(const QString& text);
-    void errorOccurred(const QString& text);
+    void errorOccurred(const QString& text, jamscope::ErrorKind kind);
     /// A new session started (loaded, generated, preset, reset): the frame history restarts.
     void sessionStarted(const QString& title);
     /// A preset was loaded with these settings.
     void presetLoaded(const QString& name, const jamscope::SessionSettings& settings);
+    /// The session settings changed (configure, choose, reverse, a preset, a file opened).
+    void settingsChanged(const jamscope::SessionSettings& settings);
+    /// A packing from a file or the generator started a session, at fixed phi as it is; the
+    /// note says if it had to be minimized (empty if not).
+    void packingOpened(const QString& source, const QString& note);
 
 private:
     void start(const Packing<long double>& initial, const QString& title);
+    void startAsItIs(const Packing<long double>& packing, const QString& title);
+    void apply(const SessionSettings& settings);
     void publish(const FramePtr& frame, bool appendToHistory);
     void record(const FramePtr& frame);
     void clearHistory();
@@ -88,9 +131,12 @@ private:
     void guarded(const char* what, F&& f);
 
     std::unique_ptr<Session> session_;
-    SessionSettings settings_;
-    Precision precision_ = Precision::LongDouble;
+    SessionSettings settings_; ///< the one copy of the session settings
+    /// Waits until a Run at the speed limit may take its next step (from `last`), or a pause.
+    void pace(std::chrono::steady_clock::time_point& last) const;
+
     std::atomic<bool> pause_{false};
+    std::atomic<double> speedLimit_{0};
     std::atomic<bool> running_{false};
     std::atomic<bool> framePending_{false};
     mutable QMutex mutex_; ///< guards latest_ and historyCut_; history_ has its own lock
@@ -105,4 +151,5 @@ private:
 
 Q_DECLARE_METATYPE(jamscope::SessionSettings)
 Q_DECLARE_METATYPE(jamscope::GenerateRequest)
-Q_DECLARE_METATYPE(jamscope::Precision)
+Q_DECLARE_METATYPE(jamscope::ControlChoices)
+Q_DECLARE_METATYPE(jamscope::ErrorKind)

@@ -65,8 +65,7 @@ public:
 
 private:
     RunResult<Real> steps() {
-        result_.records.push_back(protocol_.record());
-        result_.states.push_back(protocol_.state());
+        keep();
         const double start = protocol_.strain();
         const double direction = s_.target >= start ? 1.0 : -1.0;
         double dq = s_.step;
@@ -88,7 +87,8 @@ private:
             const double h = direction * (last ? remaining : dq);
             Side<Real> next;
             if (!minimized(Side<Real>{protocol_.state(), protocol_.record()}, h, next))
-                return stop("minimization failed: " + toString(next.record.status));
+                return cancelled() ? cancel()
+                                   : stop("minimization failed: " + toString(next.record.status));
             const bool changed = next.record.network != protocol_.record().network;
             if (s_.adaptive && !changed) {
                 const double error = predictionError(next, h);
@@ -112,12 +112,20 @@ private:
             }
             reached = last;
             protocol_.accept(next.state, next.record);
-            result_.records.push_back(protocol_.record());
-            result_.states.push_back(protocol_.state());
+            ++result_.steps;
+            keep();
             if (cb_.onStep)
                 cb_.onStep(protocol_.record(), protocol_.state());
         }
         return std::move(result_);
+    }
+
+    // The accepted state, into the result if the caller wants every one.
+    void keep() {
+        if (!cb_.keepStates)
+            return;
+        result_.records.push_back(protocol_.record());
+        result_.states.push_back(protocol_.state());
     }
 
     bool cancelled() const { return s_.cancel && s_.cancel->load(std::memory_order_relaxed); }
@@ -200,7 +208,7 @@ private:
                 hi = std::move(m);
             }
             ContactChange c = describeChange(protocol_, lo.state, lo.record, hi.state, hi.record);
-            c.stepIndex = static_cast<int>(result_.records.size());
+            c.stepIndex = static_cast<int>(result_.steps + 1);
             result_.events.push_back(c);
             if (cb_.onEvent)
                 cb_.onEvent(c);

@@ -2,11 +2,15 @@
 // minimization; commands during a run are honoured in order; destroying the engine mid-run shuts
 // the thread down cleanly; bad input becomes an error message and the last good state stays.
 #include "Engine.hpp"
+#include "generation/JammingGenerator.hpp"
+#include "io/PackingFile.hpp"
 #include "io/TrajectoryFile.hpp"
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <algorithm>
 #include <chrono>
+#include <malloc.h>
 
 using namespace jamscope;
 
@@ -28,7 +32,8 @@ void presetWithStep(Engine& e, const QString& name, double step,
     QVERIFY(QTest::qWaitFor([&] { return loaded.count() >= 1; }, 60000));
     SessionSettings s = loaded.first().at(1).value<SessionSettings>();
     s.step = step;
-    e.configure(s, precision);
+    s.precision = precision;
+    e.configure(s);
 }
 
 // Waits until the worker has a session with a first frame.
@@ -66,6 +71,13 @@ bool stepAndKeep(Engine& e, int count, std::vector<FramePtr>& kept) {
     return true;
 }
 
+// The bytes this process holds on its heap: every malloc, new and Eigen allocation in use
+// (glibc's count over all arenas, plus the blocks it maps on its own).
+std::size_t heapInUse() {
+    const struct mallinfo2 m = mallinfo2();
+    return m.uordblks + m.hblkhd;
+}
+
 void compareStates(const Frame& a, const Frame& b) {
     QCOMPARE(a.index, b.index);
     QCOMPARE(a.strain, b.strain);
@@ -83,7 +95,7 @@ class TestWorker : public QObject {
 private slots:
     void stepYieldsExactlyOneFrame() {
         Engine e;
-        e.configure(shear(1e-4), Precision::LongDouble);
+        e.configure(shear(1e-4));
         QSignalSpy ready(e.worker(), &EngineWorker::frameReady);
         e.loadPreset("gamma-pressure");
         // The first frame's signal, which comes just after the frame enters the history: re-arm
@@ -107,7 +119,7 @@ private slots:
 
     void runThenPauseStopsWithinOneMinimization() {
         Engine e;
-        e.configure(shear(1e-5), Precision::LongDouble);
+        e.configure(shear(1e-5));
         e.loadPreset("crystal");
         QVERIFY(waitForFrames(e, 1));
         QSignalSpy busy(e.worker(), &EngineWorker::busyChanged);
@@ -149,9 +161,75 @@ private slots:
                 frames.size() >= 6);
     }
 
+    // The control panel's choices are merged into the engine's settings: Reverse is kept.
+    void choicesKeepTheDirection() {
+        Engine e;
+        presetWithStep(e, "gamma-pressure", 1e-3, Precision::Double);
+        QVERIFY(waitForDoubleSession(e));
+        QSignalSpy changed(e.worker(), &EngineWorker::settingsChanged);
+        e.reverse();
+        ControlChoices c;
+        c.protocol = Protocol::Shear;
+        c.ensemble = Ensemble::FixedPressure;
+        c.targetPressure = 1e-4;
+        c.step = 5e-4;
+        c.precision = Precision::Double;
+        e.choose(c);
+        e.step();
+        QVERIFY(waitForFrames(e, 2));
+        QVERIFY(std::abs(e.worker()->frameAt(1)->strain + 5e-4) < 1e-15);
+        QVERIFY(QTest::qWaitFor([&] { return changed.count() >= 2; }, 5000));
+        const auto s = changed.last().at(0).value<SessionSettings>();
+        QCOMPARE(s.direction, -1.0);
+        QCOMPARE(s.step, 5e-4);
+        QCOMPARE(s.spec.minimizer.tolerance, paperTolerance(Ensemble::FixedPressure));
+    }
+
+    // Run stops at the preset's end strain, and Run again goes on past it (issue 11, item 10).
+    void runStopsAtThePresetsEnd() {
+        Engine e;
+        presetWithStep(e, "gamma-pressure", 1e-3, Precision::Double);
+        QVERIFY(waitForDoubleSession(e));
+        QSignalSpy stopped(e.worker(), &EngineWorker::reachedStop);
+        e.run();
+        QVERIFY(QTest::qWaitFor([&] { return stopped.count() == 1; }, 60000));
+        QVERIFY(QTest::qWaitFor([&] { return !e.worker()->running(); }, 5000));
+        QCOMPARE(e.worker()->frameCount(), 16L);
+        QCOMPARE(e.worker()->frameAt(15)->strain, 0.015);
+        e.run();
+        QVERIFY(waitForFrames(e, 18));
+        e.pause();
+        QVERIFY(QTest::qWaitFor([&] { return !e.worker()->running(); }, 10000));
+        QVERIFY(e.worker()->frameAt(17)->strain > 0.015);
+        QCOMPARE(stopped.count(), 1);
+    }
+
+    // At a limit of L steps a second, n steps of a Run take at least (n - 1) / L: each step
+    // waits for its turn after the one before (the computing time counts towards it).
+    void theSpeedLimitSpacesTheSteps() {
+        EngineWorker w;
+        SessionSettings s = shear(1e-4);
+        s.precision = Precision::Double;
+        w.loadPreset("crystal");
+        w.configure(s); // shear, in double
+        const double start = w.frameAt(w.frameCount() - 1)->strain;
+        w.takeLatestFrame();
+        std::vector<std::chrono::steady_clock::time_point> at;
+        QObject::connect(&w, &EngineWorker::frameReady, [&] {
+            w.takeLatestFrame();
+            at.push_back(std::chrono::steady_clock::now());
+        });
+        constexpr double limit = 20;
+        w.setSpeedLimit(limit);
+        w.run(start + 8 * 1e-4);
+        QCOMPARE(long(at.size()), 8L);
+        const double seconds = std::chrono::duration<double>(at.back() - at.front()).count();
+        QVERIFY2(seconds >= 6 / limit, qPrintable(QString::number(seconds)));
+    }
+
     void destroyingMidRunShutsDownCleanly() {
         auto e = std::make_unique<Engine>();
-        e->configure(shear(1e-6), Precision::LongDouble);
+        e->configure(shear(1e-6));
         e->loadPreset("crystal");
         QVERIFY(waitForFrames(*e, 1));
         e->run();
@@ -166,7 +244,7 @@ private slots:
 
     void badInputKeepsTheLastGoodState() {
         Engine e;
-        e.configure(shear(1e-4), Precision::LongDouble);
+        e.configure(shear(1e-4));
         e.loadPreset("point");
         QVERIFY(waitForFrames(e, 1));
         QSignalSpy errors(e.worker(), &EngineWorker::errorOccurred);
@@ -249,6 +327,55 @@ private slots:
         }
         QVERIFY(std::abs(kept[8]->strain - (kept[7]->strain + 1e-3)) < 1e-12);
         QCOMPARE(errors.count(), 0);
+    }
+
+    // The long-session check (issue 11, item 6): a Run's memory stays within the configured budget
+    // however long it runs. An hour of interactive use at N = 256 is about 25,000 steps (7 a
+    // second, docs/benchmarks.md), which kept every state (33 kB each in long double) in the run's
+    // result: 0.8 GB against the default budgets of 2 x 256 MiB. Here 1,500 cheap steps at
+    // N = 256 (shear steps of 1e-6 in double, with the contact changes they cross) run against
+    // budgets of 2 MiB for past states and 2 MiB for frames: the same growth per step, at eight
+    // times the budgets. The worker is driven from this thread, as the engine thread drives it,
+    // and the heap is sampled at every frame.
+    void aLongRunStaysWithinItsMemoryBudget() {
+        JammingSpec jam;
+        jam.n = 256;
+        jam.pressure = 1e-3;
+        jam.seed = 1;
+        QTemporaryDir dir;
+        const QString path = dir.filePath("n256.h5");
+        writePacking(path.toStdString(), generateJammed<double>(jam).packing);
+        constexpr std::size_t budget = std::size_t(2) << 20;
+        constexpr long steps = 1500;
+        EngineWorker w;
+        w.setHistoryBudget(budget);
+        w.setHistorySpillFolder(dir.path());
+        SessionSettings s = shear(1e-6);
+        s.precision = Precision::Double;
+        s.historyBytes = budget;
+        w.configure(s);
+        w.loadPacking(path);
+        QCOMPARE(w.frameCount(), 1L);
+        QCOMPARE(w.frameAt(0)->size(), 256);
+        std::size_t peak = 0;
+        w.takeLatestFrame(); // the first frame, taken as the window does: re-arms frameReady
+        QObject::connect(&w, &EngineWorker::frameReady, [&] {
+            w.takeLatestFrame(); // as the window does, which re-arms frameReady
+            peak = std::max(peak, heapInUse());
+        });
+        const std::size_t before = heapInUse();
+        w.run(steps * 1e-6);
+        QCOMPARE(w.frameCount(), steps + 1);
+        QVERIFY(std::abs(w.frameAt(steps)->strain - steps * 1e-6) < 1e-15);
+        // Beyond the two budgets the run holds the few states it works on (a step and its
+        // refinement bracket), one sparse factorization, one frame and its spill image: measured
+        // at 4.1 MiB in all, 1 MiB allowed for them. Keeping every state, as the run did before,
+        // held 31.9 MiB more.
+        constexpr std::size_t working = std::size_t(1) << 20;
+        const double grown = (double(peak) - double(before)) / (1 << 20);
+        qInfo("heap: %.2f MiB before the run, %.2f MiB more at its peak (budgets 2 x %.0f MiB)",
+              double(before) / (1 << 20), grown, double(budget) / (1 << 20));
+        QVERIFY2(peak <= before + 2 * budget + working, qPrintable(QString::number(grown)));
     }
 
     // The spill folder's parent is a regular file: one error, and every frame stays in memory.

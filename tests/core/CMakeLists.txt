@@ -29,3 +29,9 @@ jamscope_add_test(test_vtk test_vtk.cpp FileChecks.hpp ProtocolFixtures.hpp)
 target_link_libraries(test_vtk PRIVATE VTK::IOXML VTK::CommonDataModel)
 # test_lammps runs LAMMPS (the Debian package lammps, `lmp`) on the exported data file.
 jamscope_add_test(test_lammps test_lammps.cpp FileChecks.hpp ProtocolFixtures.hpp)
+jamscope_add_test(test_landscape test_landscape.cpp LandscapeFixtures.hpp Fixtures.hpp)
+jamscope_add_test(test_landscape_file test_landscape_file.cpp LandscapeFixtures.hpp)
+# test_landscape_file damages and forges files with the HDF5 C API.
+target_include_directories(test_landscape_file PRIVATE ${HDF5_INCLUDE_DIRS})
+jamscope_add_test(test_landscape_cli test_landscape_cli.cpp LandscapeFixtures.hpp)
+add_dependencies(test_landscape_cli jamscope-cli)

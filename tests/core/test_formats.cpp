@@ -269,7 +269,8 @@ private slots:
         settings.spec = fixtures::spec(Protocol::Shear, Ensemble::FixedPhi);
         settings.step = 1e-3;
         settings.motion = false;
-        auto session = Session::create(Precision::LongDouble, fixtures::jammed(1e-3), settings);
+        settings.precision = Precision::LongDouble;
+        auto session = Session::create(fixtures::jammed(1e-3), settings);
         QVERIFY(session->advance(0.003, nullptr, {}).empty());
         QVERIFY(session->advance(0.006, nullptr, {}).empty()); // a second advance: steps renumber
         session->saveTrajectory(file("s.h5"));
