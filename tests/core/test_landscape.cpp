@@ -439,19 +439,36 @@ private slots:
             for (const auto& c : count)
                 QCOMPARE(c.load(), 1);
         }
+        // On one thread the order is fixed: task 3 throws and nothing after it starts.
         std::atomic<int> ran{0};
-        QVERIFY_EXCEPTION_THROWN(parallelFor(100, 2,
+        QVERIFY_EXCEPTION_THROWN(parallelFor(100, 1,
                                              [&](int k) {
                                                  ++ran;
                                                  if (k == 3)
                                                      throw BadInput("task 3");
                                              }),
                                  BadInput);
-        QVERIFY(ran < 100);
+        QCOMPARE(ran.load(), 4);
+        // On two threads the other thread may finish any number of tasks before the failure is
+        // seen (tasks this short can all be done first), so only the rethrow and "each task at
+        // most once" are certain.
+        std::vector<std::atomic<int>> once(100);
+        QVERIFY_EXCEPTION_THROWN(parallelFor(100, 2,
+                                             [&](int k) {
+                                                 once[k]++;
+                                                 if (k == 3)
+                                                     throw BadInput("task 3");
+                                             }),
+                                 BadInput);
+        QCOMPARE(once[3].load(), 1);
+        for (const auto& c : once)
+            QVERIFY(c.load() <= 1);
+        // stop() is asked before each task: once it is true, each thread starts at most the task
+        // it had already taken, so at most 10 + (threads - 1) tasks run.
         std::atomic<int> started{0};
         parallelFor(
             100, 2, [&](int) { ++started; }, [&] { return started >= 10; });
-        QVERIFY(started >= 10 && started < 100);
+        QVERIFY2(started >= 10 && started <= 11, qPrintable(QString::number(started.load())));
     }
 
     void badSpecsAreRefused() {
