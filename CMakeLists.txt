@@ -18,8 +18,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGLWidgets Concurrent Test Charts Svg)
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType
-  InteractionStyle IOXML)
+  CommonCore CommonDataModel FiltersCore RenderingCore RenderingOpenGL2 RenderingAnnotation
+  RenderingFreeType InteractionStyle IOXML)
 find_package(benchmark QUIET)
 
 add_subdirectory(core)

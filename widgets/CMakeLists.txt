@@ -8,6 +8,14 @@ add_library(jamscope_widgets STATIC
   PlotPanel.cpp
   StatusPanel.cpp
   Timeline.cpp
+  LandscapeMap.cpp
+  LandscapeColors.cpp
+  LandscapeContours.cpp
+  LandscapeGeometry.cpp
+  LandscapeScene.cpp
+  LandscapePicture.cpp
+  LandscapeView.cpp
+  LandscapeExport.cpp
 )
 target_include_directories(jamscope_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(jamscope_widgets PROPERTIES AUTOMOC ON)
