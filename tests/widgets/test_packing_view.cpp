@@ -3,14 +3,16 @@
 // picking, zoom/pan/fit and disks cut by the edge of a zoomed view. Needs an X display: CI runs
 // `xvfb-run -a ctest`. The frame rate is measured by jamscope-bench-view (docs/benchmarks.md).
 //
-// Reference images: tests/baselines/*.png. A missing reference fails the test. The rendered image
-// is always written next to the test binary (<name>.actual.png) for inspection; with
-// JAMSCOPE_UPDATE_BASELINES=1 it is also copied over the reference (the test still fails on that
-// run if the reference was missing or differed).
-#include "generation/HexagonalCrystal.hpp"
-#include "generation/JammingGenerator.hpp"
+// Reference images: tests/baselines/*.png (ImageBaseline.hpp). A missing reference fails the test.
+// The rendered image is always written next to the test binary (<name>.actual.png) for inspection;
+// with JAMSCOPE_UPDATE_BASELINES=1 it is also copied over the reference (the test still fails on
+// that run if the reference was missing or differed).
+#include "ImageBaseline.hpp"
 #include "PackingGeometry.hpp"
 #include "PackingView.hpp"
+#include "WidgetEvents.hpp"
+#include "generation/HexagonalCrystal.hpp"
+#include "generation/JammingGenerator.hpp"
 #include "protocols/QuasistaticProtocol.hpp"
 
 #include <QApplication>
@@ -27,6 +29,8 @@
 #include <sys/resource.h>
 
 using namespace jamscope;
+using widgetEvents::sendMouse;
+using widgetEvents::sendWheel;
 
 namespace {
 
@@ -78,42 +82,6 @@ double cellPixelArea(const PackingView& v, const Frame& f) {
     const QPointF b = v.mapFromWorld({f.gamma * f.Lx, f.Ly});
     const QPointF e1 = a - o, e2 = b - o;
     return std::abs(e1.x() * e2.y() - e1.y() * e2.x());
-}
-
-struct Difference {
-    double meanAbs = 0;   ///< mean |a - b| over pixels and channels, as a fraction of 255
-    double badPixels = 0; ///< fraction of pixels with some channel off by more than 64
-};
-
-Difference compare(const QImage& a, const QImage& b) {
-    Difference d;
-    double sum = 0;
-    long bad = 0;
-    for (int y = 0; y < a.height(); ++y)
-        for (int x = 0; x < a.width(); ++x) {
-            const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
-            const int dr = std::abs(qRed(p) - qRed(q)), dg = std::abs(qGreen(p) - qGreen(q)),
-                      db = std::abs(qBlue(p) - qBlue(q));
-            sum += dr + dg + db;
-            if (std::max({dr, dg, db}) > 64)
-                ++bad;
-        }
-    const double pixels = double(a.width()) * a.height();
-    d.meanAbs = sum / (3 * 255.0 * pixels);
-    d.badPixels = bad / pixels;
-    return d;
-}
-
-void sendWheel(QWidget* w, QPointF pos, int delta) {
-    QWheelEvent e(pos, w->mapToGlobal(pos), QPoint(), QPoint(0, delta), Qt::NoButton,
-                  Qt::NoModifier, Qt::NoScrollPhase, false);
-    QApplication::sendEvent(w, &e);
-}
-
-void sendMouse(QWidget* w, QEvent::Type type, QPointF pos, Qt::MouseButton button,
-               Qt::MouseButtons buttons) {
-    QMouseEvent e(type, pos, w->mapToGlobal(pos), button, buttons, Qt::NoModifier);
-    QApplication::sendEvent(w, &e);
 }
 
 } // namespace
@@ -255,28 +223,8 @@ private slots:
         view->setFrame(crystalFrame());
         view->fitView();
         const QImage img = view->renderImage(QSize(400, 400));
-        const QString name = "packing_crystal";
-        const QString actual = QDir::current().absoluteFilePath(name + ".actual.png");
-        QVERIFY(img.save(actual));
-        const QString ref = QString(JAMSCOPE_BASELINES) + "/" + name + ".png";
-        const bool update = qEnvironmentVariableIntValue("JAMSCOPE_UPDATE_BASELINES") == 1;
-        const bool exists = QFile::exists(ref);
-        if (update) {
-            QFile::remove(ref);
-            QVERIFY(img.save(ref));
-        }
-        QVERIFY2(exists, qPrintable("missing reference image " + ref + " (rendered: " + actual +
-                                    "; set JAMSCOPE_UPDATE_BASELINES=1 to store it)"));
-        const QImage expected = QImage(ref).convertToFormat(QImage::Format_RGB32);
-        QCOMPARE(expected.size(), img.size());
-        const Difference d = compare(img, expected);
-        qInfo("mean abs difference %.4f, bad pixels %.4f", d.meanAbs, d.badPixels);
-        QVERIFY2(d.meanAbs < 0.01 && d.badPixels < 0.015,
-                 qPrintable(QString("differs from %1: mean %2, bad pixels %3 (rendered: %4)")
-                                .arg(ref)
-                                .arg(d.meanAbs)
-                                .arg(d.badPixels)
-                                .arg(actual)));
+        const QString why = imageBaseline::mismatch(img, "packing_crystal");
+        QVERIFY2(why.isEmpty(), qPrintable(why));
     }
 
     // The contacts added and removed at the frame's last event are highlighted: a removed one is
@@ -464,7 +412,7 @@ private slots:
             QCOMPARE(img.size(), s);
             QVERIFY(countColor(img, PackingView::uniformDiskColor()) >
                     0.1 * s.width() * s.height());
-            const Difference d = compare(img, expected);
+            const imageBaseline::Difference d = imageBaseline::compare(img, expected);
             QVERIFY2(d.meanAbs < 0.002, qPrintable(QString("mean difference %1").arg(d.meanAbs)));
             // The widget still paints afterwards.
             const long painted = view->paintCount();
