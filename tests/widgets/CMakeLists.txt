@@ -1,2 +1,3 @@
 jamscope_add_gui_test(test_packing_view test_packing_view.cpp)
 jamscope_add_gui_test(test_plots test_plots.cpp)
+jamscope_add_gui_test(test_landscape_view test_landscape_view.cpp ImageBaseline.hpp)
