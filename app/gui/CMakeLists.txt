@@ -6,10 +6,12 @@ target_link_libraries(jamscope_engine_thread PUBLIC jamscope_core Qt6::Core)
 # The desktop app. Its widgets (packing view, plots, tables) live in widgets/.
 if(TARGET jamscope_widgets)
   add_library(jamscope_window STATIC ControlPanel.cpp DemoGuide.cpp HelpMenu.cpp Inspector.cpp
-    MainWindow.cpp NewPackingDialog.cpp)
+    MainWindow.cpp NewPackingDialog.cpp LandscapeController.cpp LandscapeDialog.cpp
+    LandscapeDocument.cpp LandscapeJob.cpp LandscapePanel.cpp)
   target_include_directories(jamscope_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(jamscope_window PUBLIC JAMSCOPE_VERSION="${PROJECT_VERSION}")
-  target_link_libraries(jamscope_window PUBLIC jamscope_engine_thread jamscope_widgets Qt6::Widgets)
+  target_link_libraries(jamscope_window PUBLIC jamscope_engine_thread jamscope_widgets Qt6::Widgets
+    Qt6::Concurrent)
   # The display check talks to the X server through xcb (libxcb1-dev, which libvtk9-dev brings).
   find_package(X11 REQUIRED)
   add_executable(jamscope main.cpp DisplayCheck.cpp HeadlessRun.cpp)

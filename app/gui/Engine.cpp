@@ -67,4 +67,17 @@ void Engine::saveSession(const QString& path) {
         worker_, [w = worker_, path] { w->saveSession(path); }, Qt::QueuedConnection);
 }
 
+void Engine::startSession(const Packing<long double>& packing, const SessionSettings& settings,
+                          const QString& title) {
+    QMetaObject::invokeMethod(
+        worker_,
+        [w = worker_, packing, settings, title] { w->startSession(packing, settings, title); },
+        Qt::QueuedConnection);
+}
+
+void Engine::withState(const std::function<void(const Packing<long double>&)>& f) {
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_, f] { w->withState(f); }, Qt::QueuedConnection);
+}
+
 } // namespace jamscope

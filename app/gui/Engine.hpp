@@ -29,6 +29,10 @@ public:
     void reset();
     void savePacking(const QString& path);
     void saveSession(const QString& path);
+    void startSession(const Packing<long double>& packing, const SessionSettings& settings,
+                      const QString& title);
+    /// Calls f with the current state in the engine thread, after the commands before it.
+    void withState(const std::function<void(const Packing<long double>&)>& f);
 
 private:
     QThread thread_;

@@ -129,6 +129,19 @@ void EngineWorker::start(const Packing<long double>& initial, const QString& tit
     publish(session_->current(), true);
 }
 
+void EngineWorker::startWith(const Packing<long double>& initial, const SessionSettings& settings,
+                             const QString& title) {
+    const SessionSettings previous = settings_;
+    settings_ = settings;
+    try {
+        start(initial, title);
+    } catch (...) {
+        settings_ = previous;
+        throw;
+    }
+    emit settingsChanged(settings_);
+}
+
 void EngineWorker::startAsItIs(const Packing<long double>& p, const QString& title) {
     // A packing brought in from outside (a file, the generator) is shown as it is: at fixed phi,
     // where the minimization keeps its box and, if it is in force balance, its disks. Only a
@@ -144,15 +157,7 @@ void EngineWorker::startAsItIs(const Packing<long double>& p, const QString& tit
     Vector<long double> f;
     interaction.forces(p, f);
     const double balance = static_cast<double>(forceBalance(f));
-    const SessionSettings previous = settings_;
-    settings_ = s;
-    try {
-        start(p, title);
-    } catch (...) {
-        settings_ = previous;
-        throw;
-    }
-    emit settingsChanged(settings_);
+    startWith(p, s, title);
     QString note;
     if (balance > s.spec.minimizer.tolerance)
         note = QStringLiteral("It was not in force balance (sum |f_i| = %1, above %2): it was "
@@ -349,6 +354,16 @@ void EngineWorker::saveSession(const QString& path) {
         session_->saveTrajectory(path.toStdString());
         emit message(QStringLiteral("Saved the session to %1").arg(path));
     });
+}
+
+void EngineWorker::startSession(const Packing<long double>& packing,
+                                const SessionSettings& settings, const QString& title) {
+    guarded("Open the state", [&] { startWith(packing, settings, title); });
+}
+
+void EngineWorker::withState(const std::function<void(const Packing<long double>&)>& f) {
+    if (session_)
+        f(session_->state());
 }
 
 } // namespace jamscope

@@ -19,6 +19,7 @@
 #include <QString>
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -82,6 +83,15 @@ public:
     void setHistoryBudget(std::size_t bytes) { history_.setBudget(bytes); }
     void setHistorySpillFolder(const QString& folder);
 
+    // Engine-thread commands that Engine queues (not slots: their arguments are no metatypes).
+    /// Starts a session on this packing with these settings as they are (a landscape cell: its
+    /// exact minimized state, stepped with the landscape's protocol at fixed phi). The session
+    /// before stays, with its settings, if the packing is refused.
+    void startSession(const jamscope::Packing<long double>& packing,
+                      const jamscope::SessionSettings& settings, const QString& title);
+    /// Calls f with the current state (nothing without a session), in the engine thread.
+    void withState(const std::function<void(const jamscope::Packing<long double>&)>& f);
+
 public slots:
     void loadPacking(const QString& path);
     void loadPreset(const QString& name);
@@ -122,6 +132,9 @@ signals:
 
 private:
     void start(const Packing<long double>& initial, const QString& title);
+    /// Starts a session with these settings; the settings before stay if it is refused.
+    void startWith(const Packing<long double>& initial, const SessionSettings& settings,
+                   const QString& title);
     void startAsItIs(const Packing<long double>& packing, const QString& title);
     void apply(const SessionSettings& settings);
     void publish(const FramePtr& frame, bool appendToHistory);

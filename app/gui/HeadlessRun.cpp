@@ -1,5 +1,8 @@
 #include "HeadlessRun.hpp"
 #include "ErrorExitCode.hpp"
+#include "LandscapeController.hpp"
+#include "LandscapeExport.hpp"
+#include "LandscapeView.hpp"
 #include "MainWindow.hpp"
 #include <QApplication>
 #include <QElapsedTimer>
@@ -43,6 +46,17 @@ int runHeadless(QApplication& app, MainWindow& window, const HeadlessJob& job) {
         }
         if (window.shownFrame() == nullptr || window.shownFrame()->index + 1 < frames)
             return; // let the window draw the latest frame first
+        const LandscapeController* landscape = window.landscape();
+        if (job.landscape && (landscape->job()->busy() || !landscape->view()->map()))
+            return;
+        if (!job.landscapePicture.isEmpty()) {
+            const QString why =
+                exportLandscape(landscape->view()->picture(), job.landscapePicture, job.size);
+            if (!why.isEmpty())
+                return fail(why, Failure);
+            if (job.screenshot.isEmpty())
+                return app.quit();
+        }
         const QImage image = window.grab().toImage();
         if (image.size() != job.size)
             return fail(QStringLiteral("the window is %1x%2, not the %3x%4 asked for")

@@ -1,7 +1,8 @@
 #pragma once
-// The app's headless mode (--screenshot): wait for the first frame, take K steps (or let the demo
-// reach its change), render the window to a PNG and quit. Every wait is bounded, and an error ends
-// the run with its message and an exit code (ErrorExitCode.hpp).
+// The app's headless mode (--screenshot, --landscape-picture): wait for the first frame, take K
+// steps (or let the demo reach its change) and for a landscape being opened, render the window to
+// a PNG (and the landscape view's picture to its file) and quit. Every wait is bounded, and an
+// error ends the run with its message and an exit code (ErrorExitCode.hpp).
 #include <QSize>
 #include <QString>
 
@@ -13,9 +14,11 @@ class MainWindow;
 
 struct HeadlessJob {
     int steps = 0;
-    bool demo = false; ///< run until the demo's change instead of K steps
-    QString screenshot;
+    bool demo = false;  ///< run until the demo's change instead of K steps
+    QString screenshot; ///< the window (empty: none)
     QSize size;
+    bool landscape = false;   ///< wait for the landscape being opened
+    QString landscapePicture; ///< the landscape view's picture at `size` (empty: none)
 };
 
 /// Runs the job in the application's event loop; returns the exit code.

@@ -3,6 +3,7 @@
 #include "EventTable.hpp"
 #include "HelpMenu.hpp"
 #include "Inspector.hpp"
+#include "LandscapeController.hpp"
 #include "ModulusName.hpp"
 #include "NewPackingDialog.hpp"
 #include "PackingView.hpp"
@@ -94,6 +95,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     resizeDocks({plotsDock, guideDock}, {600, 300}, Qt::Vertical);
     resizeDocks({eventsDock}, {130}, Qt::Vertical);
     statusBar()->showMessage(tr("Ready"));
+    landscape_ = new LandscapeController(
+        this, engine_, [this](const QString& text, ErrorKind kind) { error(text, kind); });
 
     buildMenus();
     connectEngine();
@@ -113,6 +116,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
     restoreState(settings.value("window/state").toByteArray());
+    landscape_->arrangeDocks();
     applySettings();
     applyDisplay();
 }
@@ -239,6 +243,8 @@ void MainWindow::buildMenus() {
     });
     add(file, tr("&Export plots..."), QKeySequence(tr("Ctrl+E")), [this] { exportPlots(); });
     file->addSeparator();
+    landscape_->addFileActions(file);
+    file->addSeparator();
     add(file, tr("&Quit"), QKeySequence::Quit, [this] { close(); });
 
     buildRunBar(menuBar()->addMenu(tr("&Run")));
@@ -256,6 +262,7 @@ void MainWindow::buildMenus() {
         QAction* a = demos->addAction(d.title);
         connect(a, &QAction::triggered, this, [this, d] { startDemo(d); });
     }
+    landscape_->addMenu(menuBar());
     // Every dock and the toolbar can be closed; here they come back.
     QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
     add(viewMenu, tr("&Fit"), QKeySequence(Qt::Key_F), [this] { view_->fitView(); });
@@ -345,6 +352,10 @@ void MainWindow::openFile(const QString& path) {
     engine_.loadPacking(path);
 }
 
+void MainWindow::openLandscape(const QString& path) {
+    landscape_->openLandscape(path);
+}
+
 void MainWindow::startDemo(const Demo& demo) {
     engine_.loadPreset(demo.preset);
     demo_ = demo;
@@ -378,6 +389,7 @@ void MainWindow::onSessionStarted(const QString& title) {
     timeline_->clearEventMarks();
     appended_ = -1;
     following_ = true;
+    landscape_->sessionStarted();
     setWindowTitle(tr("Jamscope - %1").arg(title));
 }
 
@@ -396,6 +408,7 @@ void MainWindow::onFrameReady() {
         plots_->truncate(cut);
         events_->truncate(cut);
         timeline_->truncateEventMarks(cut);
+        landscape_->historyCut(cut);
         appended_ = cut - 1;
     }
     // Frames coalesce: add every frame since the last one seen to the plots and tables.
@@ -408,6 +421,7 @@ void MainWindow::onFrameReady() {
         const ModulusName m = modulusName(f->protocol, f->ensemble);
         events_->eventModel()->setSymbols(energySymbol(f->ensemble), m.symbol, m.details);
         plots_->appendFrame(f);
+        landscape_->frameAppended(f);
         appended_ = i;
         if (!f->events.empty()) {
             events_->addEvents(f->events, i);
@@ -444,6 +458,7 @@ void MainWindow::display(const FramePtr& frame, const FramePtr& overlay) {
     status_->setFrame(frame);
     inspector_->setFrame(frame);
     plots_->setCurrentStrain(frame->strain);
+    landscape_->frameShown(frame);
     updateReadout();
 }
 
@@ -534,8 +549,13 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
 
 void MainWindow::dropEvent(QDropEvent* e) {
     const auto urls = e->mimeData()->urls();
-    if (!urls.isEmpty() && urls.first().isLocalFile())
-        openFile(urls.first().toLocalFile());
+    if (urls.isEmpty() || !urls.first().isLocalFile())
+        return;
+    const QString path = urls.first().toLocalFile();
+    if (LandscapeController::isLandscapeFile(path))
+        openLandscape(path);
+    else
+        openFile(path);
 }
 
 } // namespace jamscope

@@ -20,6 +20,7 @@ namespace jamscope {
 class ControlPanel;
 class EventTable;
 class Inspector;
+class LandscapeController;
 class PackingView;
 class PlotPanel;
 class StatusPanel;
@@ -38,6 +39,7 @@ public:
     Timeline* timeline() const { return timeline_; }
     StatusPanel* status() const { return status_; }
     ControlPanel* controls() const { return controls_; }
+    LandscapeController* landscape() const { return landscape_; }
     /// The frame on display (the latest, or the one scrubbed to).
     FramePtr shownFrame() const { return shown_; }
     /// Errors are shown as dialogs, or (headless) collected here and printed.
@@ -59,6 +61,8 @@ public:
 public slots:
     void openPreset(const QString& name);
     void openFile(const QString& path);
+    /// Opens a landscape file in the landscape dock (in the landscape's own thread).
+    void openLandscape(const QString& path);
     void startDemo(const jamscope::Demo& demo);
     /// Generates a packing in the engine thread, with a progress dialog whose Cancel stops it
     /// (the session before it stays).
@@ -99,6 +103,7 @@ private:
     ControlPanel* controls_;
     QTextBrowser* guide_;
     Inspector* inspector_;
+    LandscapeController* landscape_ = nullptr;
     QLabel* readout_ = nullptr;
     QComboBox* speed_ = nullptr;
     QPointer<QProgressDialog> progress_;

@@ -4,6 +4,10 @@
 //            [--size WxH]
 // runs K steps (or the demo up to its event), renders the main window to FILE and exits 0, or
 // exits non-zero with a message on any failure, with jamscope-cli's codes (ExitCodes.hpp).
+// --landscape FILE also opens a landscape file (waited for before the screenshot);
+//   jamscope --landscape FILE --landscape-picture OUT.png|svg|pdf [--size WxH] [--contours D]
+//            [--coloring network|z]
+// writes the landscape view's picture at that size and exits.
 //
 // The arguments are read before the window system is touched: --help and --version need no
 // display, and a missing display is a message, not an abort.
@@ -11,11 +15,13 @@
 #include "ErrorExitCode.hpp"
 #include "HeadlessRun.hpp"
 #include "HelpMenu.hpp"
+#include "LandscapeController.hpp"
 #include "MainWindow.hpp"
 #include "PackingView.hpp"
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <optional>
@@ -25,7 +31,9 @@ namespace {
 const char* defaultPreset = "gamma-pressure";
 
 struct Options {
-    QString preset = defaultPreset, open, demo;
+    QString preset = defaultPreset, open, demo, landscape;
+    double contours = 0; ///< the contour spacing of the landscape view (0: its default)
+    bool coordination = false;
     std::optional<jamscope::HeadlessJob> headless;
     QSize size;
     QString platform, display; ///< -platform NAME and -display NAME, if given
@@ -83,7 +91,16 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
     const QCommandLineOption steps("steps", "Steps to take before the screenshot.", "K", "0");
     const QCommandLineOption shot("screenshot", "Render the window to FILE and exit.", "FILE");
     const QCommandLineOption size("size", "Window size for the screenshot.", "WxH", "1400x900");
-    parser.addOptions({preset, open, demo, steps, shot, size});
+    const QCommandLineOption landscape("landscape", "Open the landscape file FILE.", "FILE");
+    const QCommandLineOption picture(
+        "landscape-picture",
+        "Write the landscape view's picture to FILE (.png, .svg, .pdf) at --size and exit.",
+        "FILE");
+    const QCommandLineOption contours("contours", "Landscape contour spacing of Sigma.", "D");
+    const QCommandLineOption coloring("coloring", "Landscape colours: network or z.", "NAME",
+                                      "network");
+    parser.addOptions(
+        {preset, open, demo, steps, shot, size, landscape, picture, contours, coloring});
     if (!parser.parse(withoutQtOptions(core.arguments(), o))) {
         std::cerr << "jamscope: " << parser.errorText().toStdString() << " (see --help)\n";
         return jamscope::BadUsage;
@@ -108,12 +125,29 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
         std::cerr << "jamscope: --demo must be point or jump\n";
         return jamscope::BadUsage;
     }
+    bool okContours = true;
+    o.contours = parser.isSet(contours) ? parser.value(contours).toDouble(&okContours) : 0;
+    if (!okContours || !(o.contours >= 0) || !std::isfinite(o.contours)) {
+        std::cerr << "jamscope: --contours must be a positive number\n";
+        return jamscope::BadUsage;
+    }
+    if (parser.value(coloring) != "network" && parser.value(coloring) != "z") {
+        std::cerr << "jamscope: --coloring must be network or z\n";
+        return jamscope::BadUsage;
+    }
+    o.coordination = parser.value(coloring) == "z";
+    if (parser.isSet(picture) && !parser.isSet(landscape)) {
+        std::cerr << "jamscope: --landscape-picture needs --landscape FILE\n";
+        return jamscope::BadUsage;
+    }
+    o.landscape = parser.value(landscape);
     o.preset = parser.value(preset);
     o.open = parser.value(open);
     o.demo = parser.isSet(demo) ? d : QString();
     o.size = QSize(wh[0].toInt(), wh[1].toInt());
-    if (parser.isSet(shot))
-        o.headless = jamscope::HeadlessJob{k, parser.isSet(demo), parser.value(shot), o.size};
+    if (parser.isSet(shot) || parser.isSet(picture))
+        o.headless = jamscope::HeadlessJob{k,      parser.isSet(demo),      parser.value(shot),
+                                           o.size, parser.isSet(landscape), parser.value(picture)};
     return std::nullopt;
 }
 
@@ -159,5 +193,11 @@ int main(int argc, char** argv) {
         window.openFile(o.open);
     else
         window.openPreset(o.preset);
+    if (!o.landscape.isEmpty()) {
+        window.landscape()->setDisplay(o.coordination ? LandscapeColoring::Coordination
+                                                      : LandscapeColoring::Network,
+                                       o.contours);
+        window.openLandscape(o.landscape);
+    }
     return o.headless ? runHeadless(app, window, *o.headless) : app.exec();
 }
