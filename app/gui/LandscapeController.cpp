@@ -18,6 +18,7 @@
 #include <QMenuBar>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QVBoxLayout>
 #include <cmath>
@@ -42,7 +43,12 @@ LandscapeController::LandscapeController(QMainWindow* window, Engine& engine, Er
     panel_ = new LandscapePanel(window);
     familyDock_ = new QDockWidget(tr("Family"), window);
     familyDock_->setObjectName("family");
-    familyDock_->setWidget(panel_);
+    // Scrolled: a long network must not make the window taller than the screen.
+    auto* scroll = new QScrollArea(familyDock_);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidget(panel_);
+    familyDock_->setWidget(scroll);
     window->addDockWidget(Qt::RightDockWidgetArea, familyDock_);
     arrangeDocks();
 
