@@ -8,13 +8,49 @@
 #include <QElapsedTimer>
 #include <QImage>
 #include <QTimer>
+#include <cmath>
 #include <iostream>
 
 namespace jamscope {
 
+namespace {
+
+enum class Inspection { NotYet, Asked, Shown };
+
+/// Inspects the landscape's cell at `at` once the landscape is open, then waits until the
+/// packing view shows that cell's state; true from then on. An `at` outside the grid fails.
+template <class Fail>
+bool inspected(MainWindow& window, QPointF at, Inspection& stage, Fail fail) {
+    if (stage == Inspection::Shown)
+        return true;
+    LandscapeController* landscape = window.landscape();
+    const LandscapeMapPtr map = landscape->view()->map();
+    if (landscape->job()->busy() || !map)
+        return false;
+    int j = 0, k = 0;
+    if (!map->cellAt(at.x(), at.y(), j, k)) {
+        fail(QStringLiteral("--inspect %1,%2 is outside the landscape").arg(at.x()).arg(at.y()),
+             BadUsage);
+        return false;
+    }
+    if (stage == Inspection::NotYet) {
+        stage = Inspection::Asked;
+        landscape->inspect(j, k);
+        return false;
+    }
+    const std::optional<QPointF> state = landscape->view()->picture().state();
+    if (state && state->x() == map->strainValue(j) &&
+        std::abs(state->y() - map->phiValue(k)) < 1e-12)
+        stage = Inspection::Shown;
+    return stage == Inspection::Shown;
+}
+
+} // namespace
+
 int runHeadless(QApplication& app, MainWindow& window, const HeadlessJob& job) {
     constexpr qint64 timeoutMs = 300000;
     int taken = 0;
+    Inspection inspection = Inspection::NotYet;
     int exitCode = Ok;
     QTimer poll;
     QElapsedTimer clock;
@@ -30,6 +66,8 @@ int runHeadless(QApplication& app, MainWindow& window, const HeadlessJob& job) {
             return fail(window.errors().join("; "), exitCodeOf(window.firstErrorKind()));
         if (clock.elapsed() > timeoutMs)
             return fail(QStringLiteral("timed out"), Failure);
+        if (job.inspect && !inspected(window, *job.inspect, inspection, fail))
+            return;
         const long frames = w->frameCount();
         if (frames == 0 || w->running())
             return;

@@ -3,8 +3,10 @@
 // steps (or let the demo reach its change) and for a landscape being opened, render the window to
 // a PNG (and the landscape view's picture to its file) and quit. Every wait is bounded, and an
 // error ends the run with its message and an exit code (ErrorExitCode.hpp).
+#include <QPointF>
 #include <QSize>
 #include <QString>
+#include <optional>
 
 class QApplication;
 
@@ -19,6 +21,9 @@ struct HeadlessJob {
     QSize size;
     bool landscape = false;   ///< wait for the landscape being opened
     QString landscapePicture; ///< the landscape view's picture at `size` (empty: none)
+    /// A point (strain, phi) of the landscape whose cell is inspected (as a click) before the
+    /// steps and the screenshot.
+    std::optional<QPointF> inspect;
 };
 
 /// Runs the job in the application's event loop; returns the exit code.

@@ -7,7 +7,8 @@
 // --landscape FILE also opens a landscape file (waited for before the screenshot);
 //   jamscope --landscape FILE --landscape-picture OUT.png|svg|pdf [--size WxH] [--contours D]
 //            [--coloring network|z]
-// writes the landscape view's picture at that size and exits.
+// writes the landscape view's picture at that size and exits; --inspect STRAIN,PHI (with
+// --screenshot) inspects that cell of the landscape, as a click does, before the steps.
 //
 // The arguments are read before the window system is touched: --help and --version need no
 // display, and a missing display is a message, not an abort.
@@ -99,8 +100,11 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
     const QCommandLineOption contours("contours", "Landscape contour spacing of Sigma.", "D");
     const QCommandLineOption coloring("coloring", "Landscape colours: network or z.", "NAME",
                                       "network");
+    const QCommandLineOption inspect(
+        "inspect", "Inspect the landscape's cell at STRAIN,PHI (as a click) before the screenshot.",
+        "STRAIN,PHI");
     parser.addOptions(
-        {preset, open, demo, steps, shot, size, landscape, picture, contours, coloring});
+        {preset, open, demo, steps, shot, size, landscape, picture, contours, coloring, inspect});
     if (!parser.parse(withoutQtOptions(core.arguments(), o))) {
         std::cerr << "jamscope: " << parser.errorText().toStdString() << " (see --help)\n";
         return jamscope::BadUsage;
@@ -140,6 +144,18 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
         std::cerr << "jamscope: --landscape-picture needs --landscape FILE\n";
         return jamscope::BadUsage;
     }
+    std::optional<QPointF> at;
+    if (parser.isSet(inspect)) {
+        const QStringList xy = parser.value(inspect).split(',');
+        bool okX = false, okY = false;
+        if (xy.size() == 2)
+            at = QPointF(xy[0].toDouble(&okX), xy[1].toDouble(&okY));
+        if (!okX || !okY || !parser.isSet(landscape) || !parser.isSet(shot)) {
+            std::cerr
+                << "jamscope: --inspect takes STRAIN,PHI, with --landscape and --screenshot\n";
+            return jamscope::BadUsage;
+        }
+    }
     o.landscape = parser.value(landscape);
     o.preset = parser.value(preset);
     o.open = parser.value(open);
@@ -147,7 +163,8 @@ std::optional<int> parse(int argc, char** argv, Options& o) {
     o.size = QSize(wh[0].toInt(), wh[1].toInt());
     if (parser.isSet(shot) || parser.isSet(picture))
         o.headless = jamscope::HeadlessJob{k,      parser.isSet(demo),      parser.value(shot),
-                                           o.size, parser.isSet(landscape), parser.value(picture)};
+                                           o.size, parser.isSet(landscape), parser.value(picture),
+                                           at};
     return std::nullopt;
 }
 

@@ -168,6 +168,10 @@ private slots:
             QCOMPARE(type.startsWith("point"), n.pointEdges > 0);
             QCOMPARE(type.contains("jump"), n.jumpEdges > 0);
         }
+        // With the family shown the window still fits a 1280 x 720 screen.
+        const QSize least = w->minimumSizeHint().expandedTo(w->minimumSize());
+        QVERIFY2(least.width() <= 1280 && least.height() <= 720,
+                 qPrintable(QString("%1x%2").arg(least.width()).arg(least.height())));
         // A neighbour clicked in the panel is outlined on the landscape.
         int row = -1;
         for (int r = 0; r < int(f.neighbors.size()); ++r)
@@ -323,7 +327,8 @@ private slots:
     }
 
     // `jamscope --landscape FILE --landscape-picture OUT`: the view's picture at --size; a bad
-    // landscape file is bad input (exit 2) with the reason.
+    // landscape file is bad input (exit 2) with the reason; --inspect opens a cell before the
+    // screenshot.
     void commandLineWritesThePicture() {
         QTemporaryDir dir;
         const QString png = dir.filePath("l.png");
@@ -344,6 +349,21 @@ private slots:
         QVERIFY(!QFile::exists(dir.filePath("b.png")));
         const ProcessRun u = runProgram(JAMSCOPE_APP, {"--landscape-picture", png});
         QCOMPARE(u.code, 2);
+        // --inspect: the window with a cell inspected (as a click), or bad usage outside the grid.
+        const LandscapeSpec& spec = fx::landscape().spec;
+        const QString shot = dir.filePath("w.png");
+        const QString cell = QString("%1,%2")
+                                 .arg(spec.strainAxis.value(spec.strainAxis.count / 2), 0, 'g', 17)
+                                 .arg(spec.phiAxis.value(spec.phiAxis.count - 2), 0, 'g', 17);
+        const ProcessRun i =
+            runProgram(JAMSCOPE_APP, {"--landscape", landscapeFile(), "--inspect", cell,
+                                      "--screenshot", shot, "--size", "1400x900"});
+        QVERIFY2(i.code == 0, qPrintable(i.err));
+        QCOMPARE(QImage(shot).size(), QSize(1400, 900));
+        const ProcessRun o = runProgram(JAMSCOPE_APP, {"--landscape", landscapeFile(), "--inspect",
+                                                       "5,0.1", "--screenshot", shot});
+        QCOMPARE(o.code, 2);
+        QVERIFY2(o.err.contains("outside the landscape"), qPrintable(o.err));
     }
 };
 
