@@ -2,6 +2,7 @@
 #include "Commands.hpp"
 #include "Error.hpp"
 #include "LandscapeReport.hpp"
+#include "OutputFiles.hpp"
 #include "io/LandscapeFile.hpp"
 #include "io/PackingFile.hpp"
 #include "landscape/LandscapePreset.hpp"
@@ -185,7 +186,7 @@ Landscape<Real> startOrResume(const Request& r) {
 }
 
 template <class Real>
-int compute(const Request& r) {
+int compute(const Request& r, OutputFiles& outputs) {
     Landscape<Real> ls = startOrResume<Real>(r);
     const int before = ls.finishedColumns();
     Progress progress(ls);
@@ -207,7 +208,8 @@ int compute(const Request& r) {
     computeLandscape(ls, settings);
     progress.end();
     const LandscapeAnalysis analysis = analyzeLandscape(ls);
-    writeLandscape(r.out, ls, analysis);
+    outputs.write(r.out, [&](const std::string& file) { writeLandscape(file, ls, analysis); });
+    outputs.commit();
     const LandscapeSummary s = summaryOf(r.out, ls);
     std::vector<std::string> failures;
     for (const auto& c : ls.columns)
@@ -329,8 +331,15 @@ int landscapeCommand(const std::vector<std::string>& args) {
     const Precision precision = r.resume        ? landscapePrecision(r.out)
                                 : precisionName ? parsePrecision(*precisionName)
                                                 : packingFilePrecision(r.in);
+    // The output is checked before any work (a missing folder, the input named as the output);
+    // the checkpoints replace it atomically as the run goes, the final write goes through the
+    // batch.
+    OutputFiles outputs("landscape");
+    if (!r.in.empty())
+        outputs.input("the input packing", r.in);
+    outputs.add("-o", r.out, OutputFiles::Kind::Trajectory);
     Interrupt::install();
-    return withPrecision(precision, [&](auto zero) { return compute<decltype(zero)>(r); });
+    return withPrecision(precision, [&](auto zero) { return compute<decltype(zero)>(r, outputs); });
 }
 
 } // namespace jamscope::cli

@@ -126,6 +126,22 @@ private slots:
         QVERIFY(!QFile::exists(path("bad.h5")) && !QFile::exists(path("bad.xyz")));
     }
 
+    // The output is checked before any work: a missing folder fails at once (no progress line,
+    // exit 1), and -o naming the input packing is refused (exit 2) with the input untouched.
+    // Before, the first ran every column and then failed, the second replaced the packing.
+    void outputIsCheckedBeforeWork() {
+        const QString missing = path("no/such/folder/out.h5");
+        const Run r = cli(grid(missing));
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.err.contains("does not exist") && !r.err.contains("columns"), qPrintable(r.err));
+        const std::string before = landscapeFixtures::bytes(path("source.h5").toStdString());
+        const Run self = cli(grid(path("source.h5")));
+        QCOMPARE(self.code, 2);
+        QVERIFY2(self.err.contains("input packing"), qPrintable(self.err));
+        QVERIFY(landscapeFixtures::bytes(path("source.h5").toStdString()) == before);
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Hidden | QDir::Files).filter(".tmp").size(), 0);
+    }
+
     // --resume with options that differ from the file's is refused, and the file is untouched.
     void resumeWithOtherOptionsIsRefused() {
         const std::string before = landscapeFixtures::bytes(path("grid.h5").toStdString());
