@@ -1,34 +1,35 @@
 #pragma once
-// The packing view: a QOpenGLWidget that owns a VTK scene (a vtkGenericOpenGLRenderWindow that
-// renders straight into the widget's framebuffer, DESIGN.md section 5; no VTK Qt module is
-// linked) and draws one immutable Frame: the disks to scale in the sheared periodic cell,
-// optional periodic images, the contact network with widths following the forces, the motion
-// field dr/dq as arrows, the contacts added and removed at the frame's last event, and optionally
-// a second frame overlaid (the states on either side of an event, as in the paper's figures Jump
-// and Point, panel (b)).
+// The packing view: a QOpenGLWidget that draws the PackingScene of one immutable Frame
+// (scene/PackingScene.hpp: the disks to scale in the sheared periodic cell, optional periodic
+// images, the contact network with widths following the forces, the motion field dr/dq as
+// arrows, the contacts added and removed at the frame's last event, optionally a second frame
+// overlaid dashed, the disks picked ringed) with VTK (vtk/VtkSceneDrawer.hpp: a
+// vtkGenericOpenGLRenderWindow that renders straight into the widget's framebuffer, DESIGN.md
+// section 5; no VTK Qt module is linked), and paints the colour bar and the legend over it with
+// QPainter, as the PNG, SVG and PDF exports of the same scene do (render/ScenePainter.hpp). The
+// widget keeps the camera (fit, zoom, pan), the mouse and picking.
 //
-// Geometry is updated in place: one polydata for all disks, two per contact class (contacts as
-// quads, and as lines where they are drawn under a pixel and a half wide), one for the arrows,
-// each reusing its points, cells and colour arrays from frame to frame; an array is marked
-// modified only when it changed, and actors are never rebuilt. What is hidden is not computed.
-// Each repaint is one VTK render.
+// A change of the frame or of a display option rebuilds only the scene parts it changes, and the
+// VTK layers update their arrays in place; each repaint is one VTK render.
 //
 // Requires the default QSurfaceFormat of setDefaultSurfaceFormat() set before QApplication exists,
 // and an X display (run headless under xvfb-run). Use from the GUI thread only (frames come from
 // the engine thread as immutable FramePtr).
+#include "DiskColors.hpp"
+#include "PackingScene.hpp"
+#include "SceneView.hpp"
 #include "session/Frame.hpp"
 #include <QColor>
 #include <QImage>
 #include <QOpenGLWidget>
 #include <QPointF>
 #include <QString>
+#include <QStringList>
 #include <memory>
 #include <utility>
 #include <vector>
 
 namespace jamscope {
-
-enum class DiskColoring { Uniform, Size, Pressure, ContactNumber };
 
 /// "uniform", "size", "pressure", "contacts".
 QString toString(DiskColoring c);
@@ -93,9 +94,16 @@ public:
     QString describeContact(int contactIndex) const;
 
     // ---- export and introspection ------------------------------------------------------------
-    /// Renders the current scene offscreen into an image of the given size (pixels), independent
-    /// of the widget's size. A fitted view is refitted to the image; otherwise the image shows at
-    /// least what the widget shows, around the same centre.
+    /// What the view draws: its frames and options, to build the same scene elsewhere (the
+    /// exports), and the scene itself.
+    const scene::SceneInput& sceneInput() const;
+    const scene::PackingScene& scene() const;
+    /// The view an image of this size shows: a fitted view is refitted to it; otherwise it shows
+    /// at least what the widget shows, around the same centre.
+    scene::ViewState viewForImage(QSize size) const;
+    /// Renders the current scene with VTK offscreen into an image of the given size (pixels),
+    /// independent of the widget's size, as viewForImage(size) shows it (the screen's own
+    /// rasterization; the exports draw the scene with render/ScenePainter.hpp).
     QImage renderImage(QSize size);
 
     int drawnDisks() const;    ///< disks in the disk geometry (images excluded)
@@ -107,6 +115,8 @@ public:
     int drawnOverlayContacts() const;
     int drawnImageCopies() const; ///< 8 when periodic images are drawn, else 0
     int drawnHighlights() const;  ///< disks ringed
+    /// The legend's lines (contacts added, removed, the dashed state), empty when none is shown.
+    QStringList legendLabels() const;
     bool colorBarVisible() const;
     QString colorBarTitle() const;
     /// Numbered ticks on the colour bar (0 for a uniform field, or contact-number categories).

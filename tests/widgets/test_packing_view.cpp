@@ -7,10 +7,10 @@
 // is always written next to the test binary (<name>.actual.png) for inspection; with
 // JAMSCOPE_UPDATE_BASELINES=1 it is also copied over the reference (the test still fails on that
 // run if the reference was missing or differed).
-#include "generation/HexagonalCrystal.hpp"
-#include "generation/JammingGenerator.hpp"
 #include "PackingGeometry.hpp"
 #include "PackingView.hpp"
+#include "generation/HexagonalCrystal.hpp"
+#include "generation/JammingGenerator.hpp"
 #include "protocols/QuasistaticProtocol.hpp"
 
 #include <QApplication>
@@ -356,7 +356,8 @@ private slots:
         QVERIFY2(view->colorBarTitle().contains("uniform") && view->colorBarTitle().contains("1"),
                  qPrintable(view->colorBarTitle()));
         view->setFrame(disorderedFrame());
-        QCOMPARE(view->colorBarTickLabels(), 5);
+        // Round ticks (AxisTicks.hpp), as many as the bar's height takes, at most 5.
+        QVERIFY(view->colorBarTickLabels() >= 2 && view->colorBarTickLabels() <= 5);
         QCOMPARE(view->colorBarTitle(), QString("diameter"));
     }
 
