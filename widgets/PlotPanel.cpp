@@ -2,6 +2,7 @@
 #include "AxisTicks.hpp"
 #include "ModulusName.hpp"
 #include "PlotPanelStyle.hpp"
+#include "io/AtomicFile.hpp"
 
 #include <QCategoryAxis>
 #include <QChart>
@@ -14,9 +15,7 @@
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QPainter>
-#include <QSaveFile>
 #include <QScatterSeries>
-#include <QSvgGenerator>
 #include <QTextStream>
 #include <QTimer>
 #include <QToolTip>
@@ -526,64 +525,45 @@ void PlotPanel::renderPlots(QPainter& painter, const QRectF& target) {
     }
 }
 
-bool PlotPanel::exportPng(const QString& path, QSize size) {
+bool PlotPanel::exportImage(const QString& path, render::ImageFormat format, QSize size,
+                            double scale) {
     error_.clear();
+    flush();
     if (path.isEmpty())
         return fail(tr("no file name given"));
-    if (size.width() <= 0 || size.height() <= 0 || size.width() > 20000 || size.height() > 20000)
-        return fail(tr("invalid image size %1 x %2").arg(size.width()).arg(size.height()));
-    QImage image(size, QImage::Format_ARGB32_Premultiplied);
-    if (image.isNull())
-        return fail(tr("cannot allocate a %1 x %2 image").arg(size.width()).arg(size.height()));
-    image.fill(Qt::white);
-    {
-        QPainter painter(&image);
-        painter.setRenderHint(QPainter::Antialiasing);
-        painter.setRenderHint(QPainter::TextAntialiasing);
-        renderPlots(painter, QRectF(QPointF(0, 0), QSizeF(size)));
+    render::ImageRequest request;
+    request.size = size;
+    request.scale = scale;
+    request.title = tr("Jamscope plots");
+    request.description = tr("Energy, stress, modulus and z - z_iso against %1").arg(strainLabel_);
+    try {
+        render::writeImage(path.toStdString(), format, request,
+                           [this](QPainter& painter, QSizeF area) {
+                               painter.fillRect(QRectF(QPointF(0, 0), area), Qt::white);
+                               painter.setRenderHint(QPainter::Antialiasing);
+                               painter.setRenderHint(QPainter::TextAntialiasing);
+                               renderPlots(painter, QRectF(QPointF(0, 0), area));
+                           });
+    } catch (const std::exception& e) {
+        return fail(QString::fromStdString(e.what()));
     }
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return fail(tr("cannot write %1: %2").arg(path, file.errorString()));
-    if (!image.save(&file, "PNG")) {
-        file.cancelWriting();
-        return fail(tr("cannot encode PNG %1").arg(path));
-    }
-    if (!file.commit())
-        return fail(tr("cannot write %1: %2").arg(path, file.errorString()));
     return true;
 }
 
-bool PlotPanel::exportSvg(const QString& path) {
-    error_.clear();
-    if (path.isEmpty())
-        return fail(tr("no file name given"));
-    const QSize size =
-        isVisible() && width() >= 200 && height() >= 150 ? this->size() : QSize(1200, 900);
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return fail(tr("cannot write %1: %2").arg(path, file.errorString()));
-    QSvgGenerator svg;
-    svg.setOutputDevice(&file);
-    svg.setSize(size);
-    svg.setViewBox(QRect(QPoint(0, 0), size));
-    svg.setTitle(tr("Jamscope plots"));
-    svg.setDescription(tr("Energy, stress, modulus and z - z_iso against %1").arg(strainLabel_));
-    QPainter painter;
-    if (!painter.begin(&svg)) {
-        file.cancelWriting();
-        return fail(tr("cannot start the SVG of %1").arg(path));
-    }
-    painter.fillRect(QRect(QPoint(0, 0), size), Qt::white);
-    renderPlots(painter, QRectF(QPointF(0, 0), QSizeF(size)));
-    painter.end();
-    if (file.error() != QFileDevice::NoError) {
-        file.cancelWriting();
-        return fail(tr("cannot write %1: %2").arg(path, file.errorString()));
-    }
-    if (!file.commit())
-        return fail(tr("cannot write %1: %2").arg(path, file.errorString()));
-    return true;
+bool PlotPanel::exportPng(const QString& path, QSize size, double scale) {
+    return exportImage(path, render::ImageFormat::Png, size, scale);
+}
+
+QSize PlotPanel::vectorSize() const {
+    return isVisible() && width() >= 200 && height() >= 150 ? size() : QSize(1200, 900);
+}
+
+bool PlotPanel::exportSvg(const QString& path, QSize size) {
+    return exportImage(path, render::ImageFormat::Svg, size.isEmpty() ? vectorSize() : size, 1);
+}
+
+bool PlotPanel::exportPdf(const QString& path, QSize size) {
+    return exportImage(path, render::ImageFormat::Pdf, size.isEmpty() ? vectorSize() : size, 1);
 }
 
 bool PlotPanel::exportCsv(const QString& path) {
@@ -591,26 +571,20 @@ bool PlotPanel::exportCsv(const QString& path) {
     flush();
     if (path.isEmpty())
         return fail(tr("no file name given"));
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Text))
-        return fail(tr("cannot write %1: %2").arg(path, file.errorString()));
-    QTextStream out(&file);
-    out << "strain,energy,stress,modulus,modulus_affine,z_minus_ziso\n";
+    QString text = QStringLiteral("strain,energy,stress,modulus,modulus_affine,z_minus_ziso\n");
     for (const Row& r : rows_) {
         for (std::size_t k = 0; k < r.size(); ++k) {
             if (k)
-                out << ',';
-            out << QString::number(r[k], 'g', 17);
+                text += ',';
+            text += QString::number(r[k], 'g', 17);
         }
-        out << '\n';
+        text += '\n';
     }
-    out.flush();
-    if (out.status() != QTextStream::Ok) {
-        file.cancelWriting();
-        return fail(tr("cannot write %1").arg(path));
+    try {
+        writeFileAtomically(path.toStdString(), text.toStdString());
+    } catch (const std::exception& e) {
+        return fail(QString::fromStdString(e.what()));
     }
-    if (!file.commit())
-        return fail(tr("cannot write %1: %2").arg(path, file.errorString()));
     return true;
 }
 

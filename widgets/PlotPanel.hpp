@@ -3,13 +3,14 @@
 // pressure), the protocol's stress (Sigma, or p for compression), its modulus total and affine (G,
 // or B for compression) and z - z_iso. Every contact change of a frame is marked on each plot's
 // main curve (blue: point change, red: jump change), a cursor line shows the current strain, and
-// hovering a curve shows its values. The plots export as PNG, SVG and CSV.
+// hovering a curve shows its values. The plots export as PNG (any size), SVG, PDF and CSV.
 //
 // The panel keeps every appended frame's values (the CSV has them all); the curves draw at most
 // maxDrawnPoints points each: beyond that every stride-th frame is drawn (the stride doubles as
 // needed), plus always the latest one. Appending is cheap: Qt Charts maps every point of a series
 // again whenever it changes, so the points appended are handed to the charts together, at most
 // every flushInterval ms (or at once by flush(); the inspection accessors below flush first).
+#include "ImageExport.hpp"
 #include "session/Frame.hpp"
 #include <QList>
 #include <QPointF>
@@ -60,11 +61,15 @@ public:
     /// Hands the frames appended since the last flush to the charts now.
     void flush();
 
-    /// The four plots in a 2 x 2 grid, as an image of this size. Written atomically; false (see
-    /// errorString()) on failure, leaving no file.
-    bool exportPng(const QString& path, QSize size);
-    /// The same as SVG (the widget's size when shown, else 1200 x 900).
-    bool exportSvg(const QString& path);
+    /// The four plots in a 2 x 2 grid, as a PNG of this size (logical pixels) at scale device
+    /// pixels each. Written atomically (render/ImageExport.hpp); false (see errorString()) on
+    /// failure, leaving no file.
+    bool exportPng(const QString& path, QSize size, double scale = 1);
+    /// The same as SVG or PDF, of this size (empty: the widget's size when shown, else 1200 x 900).
+    bool exportSvg(const QString& path, QSize size = {});
+    bool exportPdf(const QString& path, QSize size = {});
+    /// In the format of its extension (.png, .svg, .pdf).
+    bool exportImage(const QString& path, render::ImageFormat format, QSize size, double scale);
     /// One row per frame: strain, energy, stress, modulus, modulus_affine, z_minus_ziso, with 17
     /// significant digits.
     bool exportCsv(const QString& path);
@@ -126,6 +131,7 @@ private:
     void renderPlots(QPainter& painter, const QRectF& target);
     void showHover(int curve, const QPointF& point, bool state);
     bool fail(const QString& message);
+    QSize vectorSize() const;
 
     std::array<PlotItems, plotCount> plots_;
     QLabel* legend_ = nullptr; ///< one line for the four plots
