@@ -41,6 +41,7 @@ add_library(jamscope_core STATIC
   protocols/StrainRun.cpp
   session/Frame.cpp
   session/FrameHistory.cpp
+  session/RunFrames.cpp
   session/Session.cpp
 )
 target_include_directories(jamscope_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
