@@ -10,13 +10,21 @@ add_library(jamscope_scene STATIC
 target_include_directories(jamscope_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scene)
 target_link_libraries(jamscope_scene PUBLIC jamscope_core)
 
-# QPainter drawers of the scene and the atomic image writers (render/; Qt Gui and Svg, no widgets
-# and no VTK): PNG, SVG and PDF exports, movie frames. jamscope-cli links it for render and movie.
+# QPainter drawers of the scene, the atomic image writers and the movie writer (render/; Qt Gui and
+# Svg, no widgets and no VTK): PNG, SVG and PDF exports, MP4, GIF and PNG sequences through ffmpeg.
+# jamscope-cli links it for render and movie.
 add_library(jamscope_render STATIC
   AxisTicks.cpp
+  ModulusName.cpp
   render/ColorBarPainter.cpp
   render/ImageExport.cpp
   render/LegendPainter.cpp
+  render/MovieEncoder.cpp
+  render/MovieFormat.cpp
+  render/MovieOverlay.cpp
+  render/MoviePlan.cpp
+  render/MovieWriter.cpp
+  render/PlotsPainter.cpp
   render/ScenePainter.cpp
 )
 target_include_directories(jamscope_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
@@ -31,7 +39,6 @@ add_library(jamscope_widgets STATIC
   vtk/WidgetRenderWindow.cpp
   PackingView.cpp
   EventTable.cpp
-  ModulusName.cpp
   ChartTicks.cpp
   PlotPanel.cpp
   StatusPanel.cpp

@@ -38,12 +38,6 @@ Layout layoutOf(const ColorScale& s, const QRectF& strip, double text) {
     return l;
 }
 
-QFont fontOf(double pixels) {
-    QFont f;
-    f.setPixelSize(std::max(1, static_cast<int>(std::lround(pixels))));
-    return f;
-}
-
 void label(QPainter& p, const Layout& l, double y, const QString& text) {
     const QRectF r(l.bar.right() + 0.5 * l.text, y - l.text, 1e4, 2 * l.text);
     p.drawText(r, Qt::AlignLeft | Qt::AlignVCenter, text);
@@ -71,7 +65,7 @@ void paintColorBar(QPainter& p, const ColorScale& s, QSizeF size) {
     p.setRenderHint(QPainter::TextAntialiasing, true);
     p.fillRect(strip, toQColor(scene::kBackground));
     const Layout l = layoutOf(s, strip, text);
-    p.setFont(fontOf(text));
+    p.setFont(textFont(text));
     p.setPen(toQColor(scene::kText));
     p.drawText(l.heading, Qt::AlignLeft | Qt::AlignTop, QString::fromStdString(s.heading()));
     const QRectF& bar = l.bar;

@@ -1,26 +1,19 @@
 #include "ImageExport.hpp"
 #include "Error.hpp"
+#include "FileExtension.hpp"
 #include "io/AtomicFile.hpp"
 #include <QBuffer>
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
 #include <QSvgGenerator>
-#include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <string_view>
 
 namespace jamscope::render {
 
 std::optional<ImageFormat> imageFormatOf(const std::string& path) {
-    const auto dot = path.find_last_of('.');
-    const auto slash = path.find_last_of('/');
-    if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-        return std::nullopt;
-    std::string ext = path.substr(dot + 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const std::string ext = extensionOf(path);
     if (ext == "png")
         return ImageFormat::Png;
     if (ext == "svg")

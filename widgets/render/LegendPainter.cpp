@@ -13,12 +13,6 @@ using scene::LegendEntry;
 
 namespace {
 
-QFont legendFont(double text) {
-    QFont f;
-    f.setPixelSize(std::max(1, static_cast<int>(std::lround(text))));
-    return f;
-}
-
 double rowHeight(double text) {
     return 1.6 * text;
 }
@@ -63,7 +57,7 @@ QRectF legendBox(const std::vector<LegendEntry>& entries, QSizeF size) {
     const double text = textPixels(size);
     if (entries.empty())
         return {};
-    const QFontMetricsF metrics(legendFont(text));
+    const QFontMetricsF metrics(textFont(text));
     double widest = 0;
     for (const LegendEntry& e : entries)
         widest = std::max(widest, metrics.horizontalAdvance(QString::fromStdString(e.label)));
@@ -82,12 +76,8 @@ void paintLegend(QPainter& p, const std::vector<LegendEntry>& entries, QSizeF si
     p.save();
     p.setRenderHint(QPainter::Antialiasing, true);
     p.setRenderHint(QPainter::TextAntialiasing, true);
-    QColor back = toQColor(scene::kBackground);
-    back.setAlpha(225);
-    p.setPen(QPen(toQColor(scene::kOutline), 1));
-    p.setBrush(back);
-    p.drawRect(box);
-    p.setFont(legendFont(text));
+    paintPanel(p, box);
+    p.setFont(textFont(text));
     const double pad = 0.5 * text;
     for (std::size_t k = 0; k < entries.size(); ++k) {
         const double top = box.top() + pad + k * rowHeight(text);

@@ -20,6 +20,20 @@ double textPixels(QSizeF size) {
     return std::max(9.0, std::min(size.width(), size.height()) / 40);
 }
 
+QFont textFont(double pixels) {
+    QFont f;
+    f.setPixelSize(std::max(1, static_cast<int>(std::lround(pixels))));
+    return f;
+}
+
+void paintPanel(QPainter& p, const QRectF& box) {
+    QColor back = toQColor(kBackground);
+    back.setAlpha(225);
+    p.setPen(QPen(toQColor(kOutline), 1));
+    p.setBrush(back);
+    p.drawRect(box);
+}
+
 namespace {
 
 constexpr double pi = 3.14159265358979323846;

@@ -12,6 +12,7 @@
 #include "PackingScene.hpp"
 #include "SceneView.hpp"
 #include <QColor>
+#include <QFont>
 #include <QRectF>
 #include <QSizeF>
 
@@ -34,5 +35,9 @@ void paintDecorations(QPainter& painter, const scene::PackingScene& scene, QSize
 
 /// The text size of the colour bar, the legend and a movie's overlay in a picture of this size.
 double textPixels(QSizeF size);
+/// The font of that text.
+QFont textFont(double pixels);
+/// The box under a legend or an overlay's text: the background, nearly opaque, and a thin rim.
+void paintPanel(QPainter& painter, const QRectF& box);
 
 } // namespace jamscope::render

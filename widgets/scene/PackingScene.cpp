@@ -28,6 +28,25 @@ std::array<Point, 6> arrowOutline(const Arrow& a) {
     return {{t[0], t[1], t[3], t[4], t[5], t[2]}};
 }
 
+namespace {
+
+std::vector<PairImage> backbonePairs(const Frame& f) {
+    std::vector<PairImage> out;
+    for (const FrameContact& c : f.contacts)
+        if (c.backbone)
+            out.push_back({c.i, c.j, c.n1, c.n2});
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+} // namespace
+
+ContactDifference contactDifference(const Frame& before, const Frame& after) {
+    ContactDifference d;
+    networkDifference(backbonePairs(before), backbonePairs(after), d.added, d.removed);
+    return d;
+}
+
 std::array<Point, 8> PackingScene::imageOffsets() const {
     std::array<Point, 8> out{};
     for (std::size_t k = 0; k < out.size(); ++k) {
@@ -143,13 +162,14 @@ void buildArrows(const Frame& f, const SceneOptions& o, PackingScene& s) {
     }
 }
 
-void buildChanges(const Frame& f, const FramePtr& previous, const SceneOptions& o,
-                  PackingScene& s) {
+void buildChanges(const Frame& f, const FramePtr& previous, const SceneInput& in, PackingScene& s) {
     s.added.clear();
     s.removed.clear();
-    if (!o.changes || f.events.empty())
+    if (!in.options.changes || (!in.changed && f.events.empty()))
         return;
-    const ContactChange& e = f.events.back();
+    const ContactDifference e =
+        in.changed ? *in.changed
+                   : ContactDifference{f.events.back().added, f.events.back().removed};
     const int n = f.size();
     auto valid = [n](const PairImage& q) { return q.i >= 0 && q.j >= 0 && q.i < n && q.j < n; };
     // From the centres: the separation to the given image of j, at the drawn centre of i.
@@ -253,7 +273,7 @@ void buildScene(const SceneInput& in, PackingScene& s, unsigned parts) {
     if (parts & ArrowsPart)
         buildArrows(f, in.options, s);
     if (parts & ChangesPart)
-        buildChanges(f, in.previous, in.options, s);
+        buildChanges(f, in.previous, in, s);
     if (parts & OverlayPart)
         buildOverlay(f, in.overlay, in.options, s);
     if (parts & HighlightPart)

@@ -15,6 +15,7 @@
 #include "PackingGeometry.hpp"
 #include "session/Frame.hpp"
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -87,12 +88,25 @@ struct SceneOptions {
     bool changes = true;  ///< the contacts added and removed at the frame's last event
 };
 
+/// Contacts marked as added and removed (pairs with the image offset of j).
+struct ContactDifference {
+    std::vector<PairImage> added, removed;
+};
+
+/// The backbone contacts of after that before lacks, and those of before that after lacks: the
+/// net change of a step (exactly the events' added and removed contacts when the step held one
+/// change).
+ContactDifference contactDifference(const Frame& before, const Frame& after);
+
 struct SceneInput {
     FramePtr frame;
     FramePtr previous; ///< the frame before it: where the contacts removed at its event were
     FramePtr overlay;  ///< a second state drawn dashed (nullptr: none)
     std::vector<int> highlighted;
     SceneOptions options;
+    /// The contacts to mark as changed; those of the frame's last event when not given (a run
+    /// read back without its events gives the difference of its frames).
+    std::optional<ContactDifference> changed;
 };
 
 /// The parts a scene is built in.
