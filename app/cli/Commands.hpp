@@ -14,6 +14,8 @@ int minimizeCommand(const std::vector<std::string>& args);
 int convertCommand(const std::vector<std::string>& args);
 int strainCommand(const std::vector<std::string>& args);
 int landscapeCommand(const std::vector<std::string>& args);
+int renderCommand(const std::vector<std::string>& args);
+int movieCommand(const std::vector<std::string>& args);
 
 /// Set by SIGINT and SIGTERM; long computations poll it and stop cleanly.
 struct Interrupt {

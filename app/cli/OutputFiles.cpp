@@ -1,6 +1,7 @@
 #include "OutputFiles.hpp"
 #include "Arguments.hpp"
 #include "Error.hpp"
+#include "MediaFormats.hpp"
 #include "io/PackingFile.hpp"
 #include <filesystem>
 #include <sys/stat.h>
@@ -38,6 +39,8 @@ void OutputFiles::checkKind(const std::string& option, const std::string& path, 
                          "' is a folder; give a file name in it");
     if (kind == Kind::Events)
         return;
+    if (kind == Kind::Picture || kind == Kind::Movie)
+        return checkMediaExtension(command_ + ": " + option, path, kind == Kind::Movie);
     PackingFormat format{};
     try {
         format = packingFormatOf(path);

@@ -14,7 +14,8 @@ namespace jamscope::cli {
 
 class OutputFiles {
 public:
-    enum class Kind { Packing, Trajectory, Events };
+    /// Picture: .png, .svg or .pdf; Movie: .mp4 or .gif (MediaFormats.hpp).
+    enum class Kind { Packing, Trajectory, Events, Picture, Movie };
 
     explicit OutputFiles(std::string command) : command_(std::move(command)) {}
 

@@ -20,6 +20,8 @@ Commands:
   convert    convert between H5MD (.h5) and extended XYZ (.xyz)
   strain     apply a quasistatic deformation; find and classify every contact change
   landscape  the phi-strain landscape of a packing: families, point and jump lines
+  render     draw a packing or a trajectory frame as PNG (any size), SVG or PDF
+  movie      a trajectory as an MP4 or GIF movie (through ffmpeg) or a PNG sequence
 
 Run 'jamscope-cli COMMAND --help' for the options of a command.
 Every output is checked before the work (a file name, not a folder; a folder that takes it; not
@@ -93,6 +95,10 @@ int main(int argc, char** argv) {
             return strainCommand(args);
         if (command == "landscape")
             return landscapeCommand(args);
+        if (command == "render")
+            return renderCommand(args);
+        if (command == "movie")
+            return movieCommand(args);
         std::cerr << "jamscope-cli: unknown command '" << command << "'\n\n" << usage;
         return BadUsage;
     } catch (const UsageError& e) {
