@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace jamscope {
 
@@ -69,6 +70,9 @@ public:
                  << "gif";
         args << QString::fromStdString(path);
         process_.setStandardOutputFile(QProcess::nullDevice());
+        // A process group of its own: a Ctrl-C at the terminal is the caller's to handle (it
+        // stops the movie and removes the file), not ffmpeg's.
+        process_.setChildProcessModifier([] { ::setpgid(0, 0); });
         process_.start(ffmpeg, args);
         if (!process_.waitForStarted(30000))
             throw IoError("cannot start " + ffmpeg.toStdString() + ": " +
