@@ -83,7 +83,7 @@ int movieCommand(const std::vector<std::string>& args) {
         if (std::filesystem::exists(*out, ec))
             throw UsageError("movie: -o '" + *out +
                              "' exists; a PNG sequence is written into a new folder");
-        folder.stage(*out);
+        folder.stageFolder(*out);
     }
     if (settings.format != MovieFormat::PngSequence && findFfmpeg().isEmpty())
         throw FfmpegMissing();

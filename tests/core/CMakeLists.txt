@@ -21,6 +21,14 @@ jamscope_add_test(test_session test_session.cpp)
 jamscope_add_test(test_json test_json.cpp)
 jamscope_add_test(test_atomic_file test_atomic_file.cpp)
 jamscope_add_test(test_run_limits test_run_limits.cpp ProtocolFixtures.hpp)
+jamscope_add_test(test_formats test_formats.cpp FileChecks.hpp ProtocolFixtures.hpp)
+# test_formats edits trajectory files with the HDF5 C API.
+target_include_directories(test_formats PRIVATE ${HDF5_INCLUDE_DIRS})
+# test_vtk reads the .vtp exports back with VTK's own XML reader (core writes them without VTK).
+jamscope_add_test(test_vtk test_vtk.cpp FileChecks.hpp ProtocolFixtures.hpp)
+target_link_libraries(test_vtk PRIVATE VTK::IOXML VTK::CommonDataModel)
+# test_lammps runs LAMMPS (the Debian package lammps, `lmp`) on the exported data file.
+jamscope_add_test(test_lammps test_lammps.cpp FileChecks.hpp ProtocolFixtures.hpp)
 jamscope_add_test(test_landscape test_landscape.cpp LandscapeFixtures.hpp Fixtures.hpp)
 jamscope_add_test(test_landscape_file test_landscape_file.cpp LandscapeFixtures.hpp)
 # test_landscape_file damages and forges files with the HDF5 C API.
