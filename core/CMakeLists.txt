@@ -52,6 +52,7 @@ add_library(jamscope_core STATIC
   protocols/StrainRun.cpp
   session/Frame.cpp
   session/FrameHistory.cpp
+  session/RunFrames.cpp
   session/Session.cpp
   session/StoredFrame.cpp
 )

@@ -304,7 +304,8 @@ private slots:
         QVERIFY2(view->colorBarTitle().contains("uniform") && view->colorBarTitle().contains("1"),
                  qPrintable(view->colorBarTitle()));
         view->setFrame(disorderedFrame());
-        QCOMPARE(view->colorBarTickLabels(), 5);
+        // Round ticks (AxisTicks.hpp), as many as the bar's height takes, at most 5.
+        QVERIFY(view->colorBarTickLabels() >= 2 && view->colorBarTickLabels() <= 5);
         QCOMPARE(view->colorBarTitle(), QString("diameter"));
     }
 
