@@ -43,17 +43,19 @@ add_library(jamscope_widgets STATIC
   PlotPanel.cpp
   StatusPanel.cpp
   Timeline.cpp
-  LandscapeMap.cpp
-  LandscapeColors.cpp
-  LandscapeContours.cpp
-  LandscapeGeometry.cpp
-  LandscapeScene.cpp
-  LandscapePicture.cpp
-  LandscapeView.cpp
-  LandscapeExport.cpp
+  # The landscape view (landscape/): the map of a landscape, its regions, lines and Sigma contours
+  # (VTK), drawn with QPainter on screen and into the image writers.
+  landscape/LandscapeMap.cpp
+  landscape/LandscapeColors.cpp
+  landscape/LandscapeContours.cpp
+  landscape/LandscapeGeometry.cpp
+  landscape/LandscapeScene.cpp
+  landscape/LandscapePicture.cpp
+  landscape/LandscapeView.cpp
+  landscape/LandscapeExport.cpp
 )
 target_include_directories(jamscope_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/vtk)
+  ${CMAKE_CURRENT_SOURCE_DIR}/landscape PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/vtk)
 set_target_properties(jamscope_widgets PROPERTIES AUTOMOC ON)
 target_link_libraries(jamscope_widgets PUBLIC jamscope_render Qt6::Widgets Qt6::OpenGLWidgets)
 target_link_libraries(jamscope_widgets PUBLIC Qt6::Charts Qt6::Svg)

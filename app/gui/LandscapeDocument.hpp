@@ -4,8 +4,8 @@
 // seams, read and write its file, and hand out immutable snapshots. Every operation here runs in
 // the landscape's own thread (LandscapeJob), never in the GUI thread.
 //
-// A snapshot is the map the view draws (widgets/LandscapeMap.hpp) and the exact packings of its
-// cells. While the landscape is being computed a snapshot shares the landscape with the
+// A snapshot is the map the view draws (widgets/landscape/LandscapeMap.hpp) and the exact packings
+// of its cells. While the landscape is being computed a snapshot shares the landscape with the
 // computation and reads only the columns that were finished when it was taken: a finished column
 // is never written again, so the GUI reads it while the other columns are computed.
 #include "LandscapeScene.hpp"

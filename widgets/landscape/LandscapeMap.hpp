@@ -1,9 +1,9 @@
 #pragma once
 // One immutable snapshot of a phi-strain landscape for display and export: what Frame is to the
-// packing view, LandscapeMap is to the landscape view (widgets/LandscapeView.hpp), its exporters
-// and the family panel. It holds the analysis (families, networks, boundaries, lines, merges and
-// the class of every cell; core/landscape/LandscapeAnalysis.hpp), the per-cell Sigma and p in
-// plain doubles, and the type of every grid edge, but not the cells' packings: those stay with
+// packing view, LandscapeMap is to the landscape view (widgets/landscape/LandscapeView.hpp), its
+// exporters and the family panel. It holds the analysis (families, networks, boundaries, lines,
+// merges and the class of every cell; core/landscape/LandscapeAnalysis.hpp), the per-cell Sigma and
+// p in plain doubles, and the type of every grid edge, but not the cells' packings: those stay with
 // the landscape that made the map (a map of a landscape being computed is one column behind it).
 #include "landscape/LandscapeAnalysis.hpp"
 #include <memory>

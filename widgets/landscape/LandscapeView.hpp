@@ -1,12 +1,12 @@
 #pragma once
-// The landscape view: a QWidget that draws a LandscapePicture (widgets/LandscapePicture.hpp) of
-// one immutable LandscapeMap and lets the user explore it: the wheel zooms about the cursor, a drag
-// pans, a double click fits the grid; hovering reads out the cell under the cursor (strain, phi,
-// family, z, N_c - N_c^iso, Sigma, p); a click on a computed cell reports it (cellClicked), which
-// the app answers by loading that cell's exact packing. What the picture shows is set here and
-// drawn by paint(), which exporters call with their own painter (widgets/LandscapeExport.hpp). On
-// screen the picture's base is kept in a pixmap until it changes, and only the overlays are drawn
-// again when the state shown moves.
+// The landscape view: a QWidget that draws a LandscapePicture
+// (widgets/landscape/LandscapePicture.hpp) of one immutable LandscapeMap and lets the user explore
+// it: the wheel zooms about the cursor, a drag pans, a double click fits the grid; hovering reads
+// out the cell under the cursor (strain, phi, family, z, N_c - N_c^iso, Sigma, p); a click on a
+// computed cell reports it (cellClicked), which the app answers by loading that cell's exact
+// packing. What the picture shows is set here and drawn by paint(), which exporters call with their
+// own painter (widgets/landscape/LandscapeExport.hpp). On screen the picture's base is kept in a
+// pixmap until it changes, and only the overlays are drawn again when the state shown moves.
 //
 // Use from the GUI thread only (maps come from the landscape's own thread as immutable pointers).
 #include "LandscapePicture.hpp"

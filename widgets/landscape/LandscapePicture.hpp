@@ -1,11 +1,12 @@
 #pragma once
 // The picture of a landscape, drawn with QPainter into any paint device (the landscape view on
-// screen, a PNG of any size, SVG, PDF: widgets/LandscapeExport.hpp): the families as regions
-// (widgets/LandscapeColors.hpp), contours of constant Sigma (widgets/LandscapeContours.hpp), the
-// lines of point changes (solid black) and of jump changes (dashed red on a white casing,
-// widgets/LandscapeGeometry.hpp), the merge points of two point lines, a highlighted family and a
-// neighbour of it, the state shown in the packing view and the path of its session, axes with
-// round ticks (widgets/AxisTicks.hpp) and their labels, and a legend (or a colour bar of z).
+// screen, a PNG of any size, SVG, PDF: widgets/landscape/LandscapeExport.hpp): the families as
+// regions (widgets/landscape/LandscapeColors.hpp), contours of constant Sigma
+// (widgets/landscape/LandscapeContours.hpp), the lines of point changes (solid black) and of jump
+// changes (dashed red on a white casing, widgets/landscape/LandscapeGeometry.hpp), the merge points
+// of two point lines, a highlighted family and a neighbour of it, the state shown in the packing
+// view and the path of its session, axes with round ticks (widgets/AxisTicks.hpp) and their labels,
+// and a legend (or a colour bar of z).
 //
 // The picture draws one LandscapeScene (the geometry of one map, built by the landscape's thread
 // or by setMap) with the colouring, contour spacing and range of the plane chosen here. It is

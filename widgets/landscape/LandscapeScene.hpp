@@ -1,9 +1,9 @@
 #pragma once
 // What the landscape picture draws of one map, built once: the regions and the boundary lines
-// (widgets/LandscapeGeometry.hpp) and the contours of Sigma at one spacing
-// (widgets/LandscapeContours.hpp). Immutable, so that the landscape's own thread can build it for
-// each snapshot of a landscape being computed (app/gui/LandscapeJob.hpp) and the GUI thread only
-// draws it.
+// (widgets/landscape/LandscapeGeometry.hpp) and the contours of Sigma at one spacing
+// (widgets/landscape/LandscapeContours.hpp). Immutable, so that the landscape's own thread can
+// build it for each snapshot of a landscape being computed (app/gui/LandscapeJob.hpp) and the GUI
+// thread only draws it.
 #include "LandscapeContours.hpp"
 #include "LandscapeGeometry.hpp"
 #include <memory>
