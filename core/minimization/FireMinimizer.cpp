@@ -22,14 +22,13 @@ MinimizationReport FireMinimizer<Real>::run(Packing<Real>& p, Interaction<Real>&
     double best = std::numeric_limits<double>::infinity();
     long bestStep = 0;
     for (long step = 0;; ++step) {
-        const std::vector<Contact<Real>> contacts = interaction.contacts(p);
-        const Real u = forcesOf(contacts, p.alpha, p.size(), f);
+        Real pr = 0;
+        const Real u = boxMoves ? interaction.forces(p, f, pr) : interaction.forces(p, f);
         const Real A = p.box.area();
         Real fBox = 0;
         rep.forceBalance = static_cast<double>(forceBalance(f));
         rep.energy = static_cast<double>(u);
         if (boxMoves) {
-            const Real pr = virialPressure(contacts, p.alpha, A);
             fBox = Real(2) * std::sqrt(A) * (pr - pt);
             rep.energy = static_cast<double>(u + pt * A);
             // The paper's measure: sum |f_i| + |dH/dLx| (dA/dLx = 2A/Lx at fixed aspect).

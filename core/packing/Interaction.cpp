@@ -46,6 +46,40 @@ Real forcesOf(const std::vector<Contact<Real>>& contacts, Real alpha, int n, Vec
 }
 
 template <class Real>
+Real forcesAmong(const Packing<Real>& p, const std::vector<PairImage>& candidates, Vector<Real>& f,
+                 Real* virial) {
+    const PowerLawRepulsion<Real> v(p.alpha);
+    const int n = p.size();
+    f.setZero(2 * n);
+    // Per-disk diameters once, not twice per pair (pairDiameter computes the same numbers).
+    std::vector<Real> diameter(n);
+    for (int i = 0; i < n; ++i)
+        diameter[i] = p.diameter(i);
+    Real u = 0, w = 0;
+    for (const PairImage& q : candidates) {
+        const Vec2<Real> d = separation(p, q);
+        const Real sigma = (diameter[q.i] + diameter[q.j]) / Real(2);
+        const Real r2 = d.squaredNorm();
+        if (!(r2 < sigma * sigma))
+            continue;
+        const Real r = std::sqrt(r2);
+        Real e = 0, ur = 0;
+        v.forceTerms(r, sigma, e, ur);
+        u += e;
+        const Vec2<Real> g = (ur / r) * d; // dU/dd
+        f[2 * q.i] += g.x();
+        f[2 * q.i + 1] += g.y();
+        f[2 * q.j] -= g.x();
+        f[2 * q.j + 1] -= g.y();
+        if (virial)
+            w += v.forceFactor(Real(1) - r / sigma) * r / sigma;
+    }
+    if (virial)
+        *virial = w;
+    return u;
+}
+
+template <class Real>
 SparseMatrix<Real> hessianOf(const std::vector<Contact<Real>>& contacts, Real alpha, int n) {
     const PowerLawRepulsion<Real> v(alpha);
     std::vector<Eigen::Triplet<Real>> t;
@@ -76,9 +110,10 @@ Real forceBalance(const Vector<Real>& f) {
 
 template <class Real>
 Real virialPressure(const std::vector<Contact<Real>>& contacts, Real alpha, Real area) {
+    const PowerLawRepulsion<Real> v(alpha);
     Real sum = 0;
     for (const auto& c : contacts)
-        sum += std::pow(c.overlap(), alpha - Real(1)) * c.r / c.sigma;
+        sum += v.forceFactor(c.overlap()) * c.r / c.sigma;
     return sum / (Real(2) * area);
 }
 
@@ -92,6 +127,7 @@ double forceBalanceFloor(const Packing<Real>& p) {
     template std::vector<Contact<R>> contactsAmong(const Packing<R>&,                              \
                                                    const std::vector<PairImage>&);                 \
     template R energyOf(const std::vector<Contact<R>>&, R);                                        \
+    template R forcesAmong(const Packing<R>&, const std::vector<PairImage>&, Vector<R>&, R*);      \
     template R forcesOf(const std::vector<Contact<R>>&, R, int, Vector<R>&);                       \
     template SparseMatrix<R> hessianOf(const std::vector<Contact<R>>&, R, int);                    \
     template R forceBalance(const Vector<R>&);                                                     \

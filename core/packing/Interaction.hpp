@@ -19,6 +19,13 @@ Real forcesOf(const std::vector<Contact<Real>>& contacts, Real alpha, int n, Vec
 /// Hessian d2U/dr dr (2N x 2N) of the given contacts.
 template <class Real>
 SparseMatrix<Real> hessianOf(const std::vector<Contact<Real>>& contacts, Real alpha, int n);
+/// Forces f = -dU/dr (2N entries) of the contacts among the candidate pair images, without
+/// building the contact list: the same arithmetic in the same order as
+/// forcesOf(contactsAmong(p, candidates)), so the same digits. Returns the energy; if virial is
+/// given, it receives sum (1 - r/sigma)^(alpha-1) r/sigma, summed as virialPressure() sums it.
+template <class Real>
+Real forcesAmong(const Packing<Real>& p, const std::vector<PairImage>& candidates, Vector<Real>& f,
+                 Real* virial = nullptr);
 /// Sum over disks of |f_i|, the paper's force-balance measure.
 template <class Real>
 Real forceBalance(const Vector<Real>& f);
@@ -41,7 +48,14 @@ public:
     }
     Real energy(const Packing<Real>& p) { return energyOf(contacts(p), p.alpha); }
     Real forces(const Packing<Real>& p, Vector<Real>& f) {
-        return forcesOf(contacts(p), p.alpha, p.size(), f);
+        return forcesAmong(p, neighbors_.update(p), f);
+    }
+    /// Forces and the virial pressure p = -dU/dA together (one pass over the pairs).
+    Real forces(const Packing<Real>& p, Vector<Real>& f, Real& pressure) {
+        Real virial = 0;
+        const Real u = forcesAmong(p, neighbors_.update(p), f, &virial);
+        pressure = virial / (Real(2) * p.box.area());
+        return u;
     }
     SparseMatrix<Real> hessian(const Packing<Real>& p) {
         return hessianOf(contacts(p), p.alpha, p.size());

@@ -20,8 +20,16 @@ struct PairTerms {
 template <class Real>
 class PowerLawRepulsion {
 public:
-    explicit PowerLawRepulsion(Real alpha) : alpha_(alpha) {}
+    explicit PowerLawRepulsion(Real alpha) : alpha_(alpha), linear_(alpha == Real(2)) {}
     Real alpha() const { return alpha_; }
+
+    /// x^(alpha - 1) of the overlap x. For alpha = 2 it is x itself: std::pow(x, 1) returns x
+    /// exactly, so the shortcut changes no digit, and it saves the call that took 30 % of a force
+    /// evaluation (docs/benchmarks.md).
+    Real forceFactor(Real x) const {
+        using std::pow;
+        return linear_ ? x : pow(x, alpha_ - Real(1));
+    }
 
     /// Only valid for r < sigma (a contact); zero otherwise.
     PairTerms<Real> evaluate(Real r, Real sigma) const {
@@ -30,9 +38,9 @@ public:
             return t;
         using std::pow;
         const Real x = Real(1) - r / sigma; // the overlap
-        const Real xa1 = pow(x, alpha_ - Real(1));
+        const Real xa1 = forceFactor(x);
         // x^(alpha-2) diverges as x -> 0 for alpha < 2; it is finite for alpha >= 2.
-        const Real xa2 = alpha_ == Real(2) ? Real(1) : pow(x, alpha_ - Real(2));
+        const Real xa2 = linear_ ? Real(1) : pow(x, alpha_ - Real(2));
         const Real s2 = sigma * sigma;
         t.u = xa1 * x / alpha_;
         t.ur = -xa1 / sigma;
@@ -41,6 +49,18 @@ public:
         t.uss = (alpha_ - Real(1)) * xa2 * r * r / (s2 * s2) - Real(2) * xa1 * r / (s2 * sigma);
         t.urs = -(alpha_ - Real(1)) * xa2 * r / (s2 * sigma) + xa1 / s2;
         return t;
+    }
+
+    /// The energy and dU/dr alone, for the force loop: the same arithmetic as evaluate(), so the
+    /// same digits. Only valid for r < sigma; zero otherwise.
+    void forceTerms(Real r, Real sigma, Real& u, Real& ur) const {
+        u = ur = 0;
+        if (!(r < sigma))
+            return;
+        const Real x = Real(1) - r / sigma;
+        const Real xa1 = forceFactor(x);
+        u = xa1 * x / alpha_;
+        ur = -xa1 / sigma;
     }
 
     Real energy(Real r, Real sigma) const {
@@ -52,6 +72,7 @@ public:
 
 private:
     Real alpha_;
+    bool linear_; ///< alpha = 2, linear springs
 };
 
 } // namespace jamscope
