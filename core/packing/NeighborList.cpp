@@ -1,4 +1,5 @@
 #include "packing/NeighborList.hpp"
+#include <Eigen/LU>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -180,19 +181,46 @@ std::vector<PairImage> findPairs(const Packing<Real>& p, Real range, NeighborMet
     return out;
 }
 
+namespace {
+
+template <class Real>
+Mat2<Real> cellMatrix(const Box<Real>& b) {
+    Mat2<Real> m;
+    m << b.edge1(), b.edge2();
+    return m;
+}
+
+// The smallest singular value of a 2 x 2 matrix: |det| / s_max, with s_max^2 the larger root of
+// s^4 - |F|^2 s^2 + det^2 = 0 (the form without cancellation when F is near the identity).
+template <class Real>
+Real smallestSingularValue(const Mat2<Real>& f) {
+    const Real t = f.squaredNorm(), det = f.determinant();
+    const Real disc = std::sqrt(std::max(Real(0), t * t - Real(4) * det * det));
+    const Real largest = std::sqrt((t + disc) / Real(2));
+    return largest > 0 ? std::abs(det) / largest : Real(0);
+}
+
+} // namespace
+
 template <class Real>
 bool NeighborList<Real>::valid(const Packing<Real>& p) const {
-    if (!built_ || p.box != box_ || p.eta != eta_ || p.meanDiameter != meanDiameter_ ||
-        p.positions.size() != reference_.size() || p.delta.size() != delta_.size() ||
+    if (!built_ || p.positions.size() != reference_.size() || p.delta.size() != delta_.size() ||
         p.delta != delta_)
         return false;
+    const Mat2<Real> F = cellMatrix(p.box) * cellMatrix(box_).inverse();
+    const Real smin = smallestSingularValue(F);
     Real worst = 0;
     for (int i = 0; i < p.size(); ++i) {
-        const Real dx = p.positions[2 * i] - reference_[2 * i];
-        const Real dy = p.positions[2 * i + 1] - reference_[2 * i + 1];
-        worst = std::max(worst, dx * dx + dy * dy);
+        const Vec2<Real> u = p.position(i) - F * reference_.template segment<2>(2 * i);
+        worst = std::max(worst, u.squaredNorm());
     }
-    return Real(4) * worst < skin_ * skin_;
+    Real grow = 0;
+    if (p.eta != eta_ || p.meanDiameter != meanDiameter_)
+        for (int i = 0; i < p.size(); ++i)
+            grow = std::max(grow, p.diameter(i) - meanDiameter_ * (Real(1) + eta_ * p.delta[i]));
+    const Real margin = smin * skin_ - std::max(Real(0), Real(1) - smin) * maxDiameter_ - grow -
+                        Real(2) * std::sqrt(worst);
+    return margin > 0;
 }
 
 template <class Real>
@@ -203,6 +231,7 @@ const std::vector<PairImage>& NeighborList<Real>::update(const Packing<Real>& p)
     box_ = p.box;
     eta_ = p.eta;
     meanDiameter_ = p.meanDiameter;
+    maxDiameter_ = p.maxDiameter();
     delta_ = p.delta;
     reference_ = p.positions;
     built_ = true;

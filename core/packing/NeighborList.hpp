@@ -4,9 +4,17 @@
 // touch through more than one image, so images are enumerated, never only the nearest one.
 //
 // Cell lists on the sheared (Lees-Edwards) cell give O(N) work when the box is at least three cells
-// wide in both directions; smaller boxes fall back to enumerating all images of all pairs. A Verlet
-// skin lets the list be reused while no disk has moved more than skin/2 and the box and diameters
-// are unchanged.
+// wide in both directions; smaller boxes fall back to enumerating all images of all pairs.
+//
+// A Verlet skin lets the list be reused across many small steps, box changes included (a strain
+// step shears or rescales the cell). Let F = B B_ref^-1 be the affine map that carries the cell of
+// the last build onto the current one (B = [a1 a2]). It carries every lattice vector exactly, so
+// the separation of every pair image is d = F d_ref + u_j - u_i, with u_i = r_i - F r_i,ref the
+// non-affine displacement. A pair image left out of the list had |d_ref| >= sigma_ref + skin, so
+// now |d| >= s_min(F) (sigma_ref + skin) - 2 max|u|, where s_min is the smallest singular value of
+// F. The list still holds every contact while that bound stays above sigma_ref plus the growth of
+// the diameters, for every pair diameter up to the largest: with the box unchanged, the familiar
+// rule that no disk has moved by skin/2.
 #include "packing/Packing.hpp"
 #include <vector>
 
@@ -53,7 +61,7 @@ private:
     int rebuilds_ = 0;
     std::vector<PairImage> pairs_;
     Box<Real> box_;
-    Real eta_ = 0, meanDiameter_ = 0;
+    Real eta_ = 0, meanDiameter_ = 0, maxDiameter_ = 0;
     Vector<Real> reference_, delta_;
 };
 

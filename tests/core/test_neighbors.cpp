@@ -2,10 +2,11 @@
 // touching through two images in small boxes, self-image rejection, the Verlet skin, and the
 // invariance of U, forces, contacts and measure() under translation, relabelling and lattice
 // shifts.
-#include "packing/ContactNetwork.hpp"
 #include "Error.hpp"
 #include "Fixtures.hpp"
 #include "observables/Measurement.hpp"
+#include "packing/ContactNetwork.hpp"
+#include "packing/Strain.hpp"
 #include <QtTest>
 #include <map>
 
@@ -344,17 +345,54 @@ private slots:
         check(s, 2);
         s.positions[1] += 0.03;
         check(s, 3);
-        // Box and diameters: any change (of gamma, Lx, eta, <sigma>) rebuilds.
-        int rebuilds = 3;
+        // Box and diameters: a small change of gamma, Lx, eta or <sigma> with the disks where
+        // they are keeps the list (the cell moves the disks' images by far less than the skin),
+        // and its contacts still equal a fresh search.
         for (int change = 0; change < 4; ++change) {
             Packing<double> c = s;
             (change == 0   ? c.box.gamma
              : change == 1 ? c.box.Lx
              : change == 2 ? c.eta
                            : c.meanDiameter) += 1e-9;
-            check(c, ++rebuilds);
-            check(s, ++rebuilds);
+            check(c, 3);
         }
+        // Changes that use up the skin rebuild it: the cell sheared under disks that stay put
+        // (their images across the top move by 0.05 Lx), diameters grown by 0.1.
+        Packing<double> sheared = s;
+        sheared.box.gamma += 0.05;
+        check(sheared, 4);
+        Packing<double> grown = sheared;
+        grown.meanDiameter *= 1.1;
+        check(grown, 5);
+    }
+
+    // Strain steps carry the disks with the cell (the quasistatic protocols' affine maps, with a
+    // little non-affine motion): the list survives many of them, and every state's contacts
+    // equal a fresh search (the bound on s_min(F) and the non-affine displacement is safe).
+    void neighborListSurvivesStrainSteps_data() {
+        QTest::addColumn<int>("strain");
+        QTest::newRow("shear") << int(Strain::Shear);
+        QTest::newRow("compression") << int(Strain::Compression);
+        QTest::newRow("polydispersity at fixed phi") << int(Strain::PolydispersityFixedPhi);
+    }
+    void neighborListSurvivesStrainSteps() {
+        QFETCH(int, strain);
+        Packing<double> p = randomPacking(spec(64, 1.0, 0.23, 5));
+        NeighborList<double> list(0.1);
+        std::mt19937_64 rng(11);
+        const double dq = Strain(strain) == Strain::Compression ? -2e-3 * p.box.area() : 2e-3;
+        const int steps = 200;
+        for (int k = 0; k < steps; ++k) {
+            applyAffineStrain(p, Strain(strain), dq);
+            for (int i = 0; i < p.positions.size(); ++i)
+                p.positions[i] += 1e-4 * (2 * uniform01(rng) - 1);
+            list.update(p);
+            QVERIFY(pairsOf(contactsAmong(p, list.pairs())) ==
+                    pairsOf(contactsAmong(p, findPairs(p, 0.0, NeighborMethod::AllImages))));
+        }
+        // Steps of 2e-3 (and 1e-4 of noise) use up a skin of 0.1 within tens of steps, not one.
+        QVERIFY2(list.rebuilds() > 1 && list.rebuilds() < steps / 5,
+                 qPrintable(QString::number(list.rebuilds())));
     }
 
     void neighborListSeesDeltaChange() {
