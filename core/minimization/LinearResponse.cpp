@@ -1,7 +1,10 @@
 #include "minimization/LinearResponse.hpp"
 #include <Eigen/Eigenvalues>
+#include <Eigen/OrderingMethods>
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace jamscope {
 
@@ -48,11 +51,51 @@ Real mixedAffineSecond(const std::vector<Contact<Real>>& contacts, const StrainR
     return sum;
 }
 
+// The fill-reducing ordering of one sparsity pattern: P (the factor is that of P H P^T) and its
+// inverse. Approximate minimum degree depends only on the pattern, so a state whose backbone has
+// the pairs of an earlier one gets the very same permutation without computing it again.
+template <class Real>
+struct LinearResponse<Real>::Ordering {
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> p, pinv;
+};
+
+// Long double is x87 arithmetic, three to four times slower than double (SSE2) in the sparse
+// factorization, which dominates a quasistatic state. Its Hessian is therefore factored in double
+// and every solve refined in long double (iterative refinement: Wilkinson 1963; Higham, Accuracy
+// and Stability of Numerical Algorithms, 2nd ed., ch. 12): the residual b - H x is formed in long
+// double and corrected with the double factor until the correction is at long double's rounding
+// level. Each pass shrinks the error by about kappa(H) eps_double, so two or three passes reach
+// what a long-double factor gives. Where the double pivots cannot decide positive definiteness
+// (the smallest within double's rounding floor of zero), the matrix is factored in long double as
+// it always was, so the stability of a state is decided as before.
 template <class Real>
 struct LinearResponse<Real>::Solver {
-    SparseMatrix<Real> matrix;
-    Eigen::SimplicialLDLT<SparseMatrix<Real>> ldlt;
+    template <class T>
+    using Factor =
+        Eigen::SimplicialLDLT<SparseMatrix<T>, Eigen::Upper, Eigen::NaturalOrdering<int>>;
+    static constexpr bool refine = !std::is_same_v<Real, double>;
+
+    SparseMatrix<Real> matrix; // the backbone Hessian (with the box row), both triangles
+    // Factors of the permuted matrix, whose upper triangle is factored as it is stored.
+    Factor<double> fast; // used when refined is set
+    Factor<Real> exact;  // used otherwise
+    bool refined = false;
 };
+
+namespace {
+
+// Whether LDL^T pivots D show a positive definite matrix: every pivot positive beyond the rounding
+// floor of the factorization (a pivot at rounding level means a floppy mode: unjammed, or a
+// mechanism). +1 positive definite, -1 not, 0 undecided at this precision.
+template <class T>
+int definiteness(const Vector<T>& D, int m) {
+    const T largest = D.cwiseAbs().maxCoeff();
+    const T floor = largest * T(m) * std::numeric_limits<T>::epsilon() * T(16);
+    const T lowest = D.minCoeff();
+    return lowest > floor ? 1 : lowest < -floor ? -1 : 0;
+}
+
+} // namespace
 
 template <class Real>
 LinearResponse<Real>::~LinearResponse() = default;
@@ -61,7 +104,7 @@ LinearResponse<Real>::LinearResponse(LinearResponse&&) noexcept = default;
 
 template <class Real>
 LinearResponse<Real>::LinearResponse(const Packing<Real>& p, const ContactNetwork<Real>& network,
-                                     Ensemble ensemble)
+                                     Ensemble ensemble, const LinearResponse* orderingFrom)
     : packing_(p), network_(network), ensemble_(ensemble), solver_(std::make_unique<Solver>()) {
     const int n = p.size();
     // Backbone coordinates: non-rattlers, less the first one (held to remove translations).
@@ -83,14 +126,31 @@ LinearResponse<Real>::LinearResponse(const Packing<Real>& p, const ContactNetwor
         stable_ = network.nonRattlerCount() == 0; // no backbone: nothing to relax
         return;
     }
-    const SparseMatrix<Real> full = hessianOf(network.backbone(), p.alpha, n);
+    // The Hessian of the backbone contacts, assembled straight into the backbone coordinates
+    // (the held disk's rows and columns dropped), contact by contact in the order hessianOf uses.
+    const PowerLawRepulsion<Real> v(p.alpha);
     std::vector<Eigen::Triplet<Real>> t;
-    for (int col = 0; col < full.outerSize(); ++col)
-        for (typename SparseMatrix<Real>::InnerIterator it(full, col); it; ++it) {
-            const int r = index[it.row()], c = index[it.col()];
-            if (r >= 0 && c >= 0)
-                t.emplace_back(r, c, it.value());
-        }
+    t.reserve(16 * network.backbone().size() + 2 * dof_.size() + 1);
+    for (const auto& c : network.backbone()) {
+        const Mat2<Real> k = contactStiffness(c, v.evaluate(c.r, c.sigma));
+        const int i = 2 * c.pair.i, j = 2 * c.pair.j;
+        for (int a = 0; a < 2; ++a)
+            for (int b = 0; b < 2; ++b) {
+                const int ia = index[i + a], ib = index[i + b], ja = index[j + a],
+                          jb = index[j + b];
+                if (ia >= 0 && ib >= 0)
+                    t.emplace_back(ia, ib, k(a, b));
+                if (ja >= 0 && jb >= 0)
+                    t.emplace_back(ja, jb, k(a, b));
+                if (ia >= 0 && jb >= 0)
+                    t.emplace_back(ia, jb, -k(a, b));
+                if (ja >= 0 && ib >= 0)
+                    t.emplace_back(ja, ib, -k(a, b));
+            }
+        blocks_.emplace_back(c.pair.i, c.pair.j);
+    }
+    std::sort(blocks_.begin(), blocks_.end());
+    blocks_.erase(std::unique(blocks_.begin(), blocks_.end()), blocks_.end());
     int m = static_cast<int>(dof_.size());
     if (ensemble == Ensemble::FixedPressure) {
         // The box row: Xi_A = d2U/dr dA and d2U/dA2, both over the backbone.
@@ -103,18 +163,89 @@ LinearResponse<Real>::LinearResponse(const Packing<Real>& p, const ContactNetwor
         }
         t.emplace_back(boxRow_, boxRow_, box.second);
     }
-    SparseMatrix<Real> h(m, m);
+    SparseMatrix<Real>& h = solver_->matrix;
+    h.resize(m, m);
     h.setFromTriplets(t.begin(), t.end());
-    solver_->matrix = h;
-    solver_->ldlt.compute(h);
-    if (solver_->ldlt.info() != Eigen::Success)
-        return;
-    // A stable minimum has a positive definite backbone Hessian: every pivot of D is positive. A
-    // pivot at rounding level means a floppy mode (unjammed or a mechanism).
-    const auto& D = solver_->ldlt.vectorD();
-    const Real largest = D.cwiseAbs().maxCoeff();
-    const Real floor = largest * Real(m) * std::numeric_limits<Real>::epsilon() * Real(16);
-    stable_ = D.minCoeff() > floor;
+    if (orderingFrom && orderingFrom->samePattern(*this))
+        ordering_ = orderingFrom->ordering_;
+    if (!ordering_) {
+        auto o = std::make_shared<Ordering>();
+        Eigen::AMDOrdering<int>()(h, o->pinv);
+        o->p = o->pinv.inverse();
+        ordering_ = std::move(o);
+    }
+    SparseMatrix<Real> permuted(m, m);
+    permuted.template selfadjointView<Eigen::Upper>() =
+        h.template selfadjointView<Eigen::Upper>().twistedBy(ordering_->p);
+    // A stable minimum has a positive definite backbone Hessian.
+    if constexpr (Solver::refine) {
+        solver_->fast.compute(permuted.template cast<double>());
+        const int sign = solver_->fast.info() == Eigen::Success
+                             ? definiteness(Vector<double>(solver_->fast.vectorD()), m)
+                             : 0;
+        if (sign != 0) {
+            stable_ = sign > 0;
+            solver_->refined = stable_;
+            return;
+        }
+    }
+    solver_->exact.compute(permuted);
+    stable_ = solver_->exact.info() == Eigen::Success &&
+              definiteness(Vector<Real>(solver_->exact.vectorD()), m) > 0;
+}
+
+template <class Real>
+Vector<Real> LinearResponse<Real>::solveBackbone(const Vector<Real>& rhs) const {
+    const auto& P = ordering_->p;
+    const auto& Pinv = ordering_->pinv;
+    if (!solver_->refined)
+        return Pinv * Vector<Real>(solver_->exact.solve(Vector<Real>(P * rhs)));
+    // The error shrinks by about rho = kappa eps_double per pass down to the rounding floor of
+    // the long-double residual, about kappa eps_long_double |x|, which is also the accuracy of a
+    // long-double factor. A correction that stops shrinking far below the first is that floor;
+    // one that stops shrinking early means rho is not small (kappa near 1 / eps_double).
+    const Real eps = std::numeric_limits<Real>::epsilon();
+    Vector<Real> x = Vector<Real>::Zero(rhs.size()), r = rhs;
+    Real first = 0, previous = 0;
+    for (int pass = 0; pass < 12; ++pass) {
+        const Vector<double> c =
+            solver_->fast.solve(Vector<double>((P * r).template cast<double>()));
+        const Vector<Real> dx = Pinv * Vector<Real>(c.template cast<Real>());
+        x += dx;
+        const Real size = dx.cwiseAbs().maxCoeff();
+        if (pass == 0)
+            first = size;
+        if (size <= Real(8) * eps * x.cwiseAbs().maxCoeff())
+            return x;
+        if (pass > 0 && !(size < Real(0.5) * previous)) {
+            if (previous <= Real(1e-6) * first)
+                return x; // at the floor
+            break;        // not converging
+        }
+        previous = size;
+        r = rhs - solver_->matrix * x;
+    }
+    // Refinement does not converge (kappa(H) near 1/eps_double): the long-double factor.
+    SparseMatrix<Real> permuted(rhs.size(), rhs.size());
+    permuted.template selfadjointView<Eigen::Upper>() =
+        solver_->matrix.template selfadjointView<Eigen::Upper>().twistedBy(P);
+    typename Solver::template Factor<Real> exact(permuted);
+    return Pinv * Vector<Real>(exact.solve(Vector<Real>(P * rhs)));
+}
+
+template <class Real>
+bool LinearResponse<Real>::samePattern(const LinearResponse& o) const {
+    return o.boxRow_ == boxRow_ && o.dof_ == dof_ && o.blocks_ == blocks_;
+}
+
+template <class Real>
+bool LinearResponse<Real>::sameCoordinates(const ContactNetwork<Real>& network) const {
+    if (network.size() != network_.size())
+        return false;
+    for (int i = 0; i < network.size(); ++i)
+        if (network.isRattler(i) != network_.isRattler(i))
+            return false;
+    return true;
 }
 
 template <class Real>
@@ -137,7 +268,7 @@ Vector<Real> LinearResponse<Real>::solve(const Vector<Real>& b, Real bBox, Real*
         rhs[k] = b[dof_[k]];
     if (boxRow_ >= 0)
         rhs[boxRow_] = bBox;
-    const Vector<Real> y = solver_->ldlt.solve(rhs);
+    const Vector<Real> y = solveBackbone(rhs);
     for (std::size_t k = 0; k < dof_.size(); ++k)
         x[dof_[k]] = y[k];
     if (xBox && boxRow_ >= 0)

@@ -16,12 +16,14 @@
 // enthalpy H = U + p_t A: H is extended by the row (Xi_A, d2U/dA2), and the right-hand side by
 // d2U/dA dq, so that d2H/dq2 = d2U/dq2|affine - Xi~^T H~^+ Xi~ is the modulus along the path at
 // fixed pressure (p_t A is linear in A and does not change the curvature).
+#include "minimization/Minimization.hpp"
 #include "packing/ContactNetwork.hpp"
 #include "packing/Interaction.hpp"
-#include "minimization/Minimization.hpp"
 #include "packing/Strain.hpp"
 #include <Eigen/SparseCholesky>
 #include <memory>
+#include <utility>
+#include <vector>
 
 namespace jamscope {
 
@@ -59,8 +61,12 @@ class LinearResponse {
 public:
     /// Keeps copies of the state; p should be a minimum (force balance) for d2U/dq2 to be the
     /// derivative along the quasistatic path.
+    /// orderingFrom: an earlier response whose fill-reducing ordering is taken over if its
+    /// Hessian has the same sparsity pattern (the same backbone pairs and coordinates; the
+    /// ordering depends only on the pattern, so the factorization is the same).
     LinearResponse(const Packing<Real>& p, const ContactNetwork<Real>& network,
-                   Ensemble ensemble = Ensemble::FixedPhi);
+                   Ensemble ensemble = Ensemble::FixedPhi,
+                   const LinearResponse* orderingFrom = nullptr);
     ~LinearResponse();
     LinearResponse(LinearResponse&&) noexcept;
 
@@ -73,6 +79,14 @@ public:
     /// At fixed pressure the box row takes bBox and returns its solution in *xBox.
     Vector<Real> solve(const Vector<Real>& b, Real bBox = 0, Real* xBox = nullptr) const;
     Ensemble ensemble() const { return ensemble_; }
+    /// The state and the network this response was computed for.
+    const Packing<Real>& packing() const { return packing_; }
+    const ContactNetwork<Real>& network() const { return network_; }
+    /// Whether the Hessian of o has the sparsity pattern of this one.
+    bool samePattern(const LinearResponse& o) const;
+    /// Whether a network has the coordinates of this response (the same rattlers), so that its
+    /// Newton steps can be solved with this factorization (a chord step).
+    bool sameCoordinates(const ContactNetwork<Real>& network) const;
     /// The eigenvector of the backbone Hessian (with the box row at fixed pressure) with the
     /// lowest eigenvalue, as 2N disk entries (zero on rattlers) and the box-area entry (unit norm
     /// over the backbone coordinates); empty if it could not be computed. The direction in which
@@ -83,11 +97,17 @@ public:
                              SoftestModeMethod method = SoftestModeMethod::Automatic) const;
 
 private:
+    /// Solves the backbone system (backbone coordinates, box row last).
+    Vector<Real> solveBackbone(const Vector<Real>& rhs) const;
+
     Packing<Real> packing_;
     ContactNetwork<Real> network_;
     Ensemble ensemble_;
-    std::vector<int> dof_; // backbone coordinate -> packing coordinate
-    int boxRow_ = -1;      // index of the box coordinate at fixed pressure
+    std::vector<int> dof_;                    // backbone coordinate -> packing coordinate
+    int boxRow_ = -1;                         // index of the box coordinate at fixed pressure
+    std::vector<std::pair<int, int>> blocks_; // the disk pairs of the backbone: the pattern
+    struct Ordering;
+    std::shared_ptr<const Ordering> ordering_;
     struct Solver;
     std::unique_ptr<Solver> solver_;
     bool stable_ = false;

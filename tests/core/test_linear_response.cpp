@@ -3,8 +3,9 @@
 // positions.
 #include "generation/JammingGenerator.hpp"
 #include "minimization/LinearResponse.hpp"
-#include "observables/Measurement.hpp"
 #include "minimization/Minimizer.hpp"
+#include "observables/Measurement.hpp"
+#include <Eigen/Cholesky>
 #include <QtTest>
 #include <random>
 
@@ -72,6 +73,46 @@ Strained strainAndRelax(Strain s, Real dq) {
 
 Real scaleOf(Strain s) {
     return s == Strain::Compression ? jammed().box.area() : Real(1);
+}
+
+// The response at fixed phi by a dense long-double solve of the backbone Hessian, the first
+// non-rattler held and the mean translation removed afterwards: the reference for the sparse
+// factorization (done in double and refined in long double, LinearResponse.cpp).
+StrainResponse<Real> denseResponse(const Packing<Real>& p, const ContactNetwork<Real>& net,
+                                   Strain s) {
+    const int n = p.size();
+    std::vector<int> dof;
+    for (int i = 0, held = 0; i < n; ++i)
+        if (!net.isRattler(i) && held++ > 0)
+            dof.insert(dof.end(), {2 * i, 2 * i + 1});
+    const Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic> full(
+        hessianOf(net.backbone(), p.alpha, n));
+    const int m = static_cast<int>(dof.size());
+    Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic> h(m, m);
+    for (int a = 0; a < m; ++a)
+        for (int b = 0; b < m; ++b)
+            h(a, b) = full(dof[a], dof[b]);
+    const AffineDerivatives<Real> a =
+        affineDerivatives(net.backbone(), strainRates(p, s), p.alpha, n);
+    Vector<Real> xi(m);
+    for (int k = 0; k < m; ++k)
+        xi[k] = a.xi[dof[k]];
+    const Vector<Real> y = h.ldlt().solve(xi);
+    StrainResponse<Real> r;
+    r.affine = a.second;
+    r.total = a.second - xi.dot(y);
+    r.motion = Vector<Real>::Zero(2 * n);
+    for (int k = 0; k < m; ++k)
+        r.motion[dof[k]] = -y[k];
+    Vec2<Real> mean = Vec2<Real>::Zero();
+    for (int i = 0; i < n; ++i)
+        if (!net.isRattler(i))
+            mean += r.motion.segment<2>(2 * i);
+    mean /= Real(net.nonRattlerCount());
+    for (int i = 0; i < n; ++i)
+        if (!net.isRattler(i))
+            r.motion.segment<2>(2 * i) -= mean;
+    return r;
 }
 
 } // namespace
@@ -154,6 +195,30 @@ private slots:
                 QVERIFY2(worst < 0.3 * previous,
                          qPrintable(QString("%1 -> %2").arg(double(previous)).arg(double(worst))));
             previous = worst;
+        }
+    }
+
+    // The sparse solve (a double factorization refined in long double) against a dense
+    // long-double solve: the moduli and the motion field agree to 1e-16 relative, long double's
+    // accuracy here (both are accurate to about kappa(H) eps_long_double; the double factor
+    // alone is off by up to 4e-14), for every strain and for the same response built again with
+    // the ordering taken over from the first.
+    void sparseSolveMatchesDenseLongDouble_data() { modulusMatchesFiniteStrain_data(); }
+    void sparseSolveMatchesDenseLongDouble() {
+        QFETCH(int, strain);
+        const Packing<Real>& p = jammed();
+        const ContactNetwork<Real> net(p.size(), Interaction<Real>().contacts(p));
+        const LinearResponse<Real> first(p, net);
+        const LinearResponse<Real> again(p, net, Ensemble::FixedPhi, &first);
+        QVERIFY(again.samePattern(first) && first.stable() && again.stable());
+        const StrainResponse<Real> ref = denseResponse(p, net, Strain(strain));
+        for (const LinearResponse<Real>* response : {&first, &again}) {
+            const StrainResponse<Real> r = response->respond(Strain(strain));
+            const Real scale = std::max(std::abs(ref.total), std::abs(ref.affine));
+            QVERIFY2(std::abs(r.total - ref.total) <= Real(1e-16) * scale,
+                     qPrintable(QString::number(double(std::abs(r.total - ref.total) / scale))));
+            const Real motion = ref.motion.cwiseAbs().maxCoeff();
+            QVERIFY((r.motion - ref.motion).cwiseAbs().maxCoeff() <= Real(1e-16) * motion);
         }
     }
 
