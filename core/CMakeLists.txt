@@ -15,6 +15,7 @@ add_library(jamscope_core STATIC
   minimization/LinearResponse.cpp
   minimization/Minimizer.cpp
   minimization/NewtonPolish.cpp
+  minimization/ResponseCache.cpp
   observables/Measurement.cpp
   packing/Box.cpp
   packing/ContactNetwork.cpp

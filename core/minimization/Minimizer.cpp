@@ -1,6 +1,6 @@
 #include "minimization/Minimizer.hpp"
-#include "packing/ContactNetwork.hpp"
 #include "minimization/LinearResponse.hpp"
+#include "packing/ContactNetwork.hpp"
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -161,9 +161,54 @@ MinimizationReport minimize(Packing<Real>& p, Interaction<Real>& interaction,
     return r;
 }
 
+template <class Real>
+MinimizationReport minimizeNear(Packing<Real>& p, Interaction<Real>& interaction,
+                                const MinimizerSettings& s, const LinearResponse<Real>* nearby,
+                                std::shared_ptr<const LinearResponse<Real>>& response) {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto since = [&t0] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    response.reset();
+    if (nearby && nearby->stable() && s.useNewton) {
+        // The linear-response prediction of a step has residual forces O(dq^2), which near
+        // jamming can reach the hand-over of a start from far away (FIRE's sum |f| < 1e-7 N at
+        // dq = 1e-5, N = 1024) while the minimum is within a chord step or two; the chord steps'
+        // own convergence is the test that it is (NewtonPolish::runNear), the gate only sends a
+        // start that is far off to FIRE.
+        const Real g = gradientMeasure(p, interaction.contacts(p), s.ensemble, s.targetPressure);
+        if (g < Real(nearHandOver * s.newtonSwitch * p.size())) {
+            Packing<Real> start = p;
+            MinimizationReport r = NewtonPolish<Real>(s.ensemble, s.targetPressure)
+                                       .runNear(p, interaction, s.tolerance, s.maxNewtonSteps,
+                                                nearby, &response, s.cancel);
+            const bool balanced = r.status == MinimizationStatus::Converged ||
+                                  r.status == MinimizationStatus::PrecisionFloor;
+            if (r.status == MinimizationStatus::Cancelled ||
+                (balanced && (response->stable() || !s.requireMinimum))) {
+                r.seconds = since();
+                return r;
+            }
+            // Not a minimum, or no convergence: the full minimization decides, from the start.
+            p = std::move(start);
+            response.reset();
+        }
+    }
+    MinimizationReport r = minimize(p, interaction, s);
+    r.seconds = since();
+    return r;
+}
+
 template MinimizationReport minimize(Packing<double>&, Interaction<double>&,
                                      const MinimizerSettings&);
 template MinimizationReport minimize(Packing<long double>&, Interaction<long double>&,
                                      const MinimizerSettings&);
+template MinimizationReport minimizeNear(Packing<double>&, Interaction<double>&,
+                                         const MinimizerSettings&, const LinearResponse<double>*,
+                                         std::shared_ptr<const LinearResponse<double>>&);
+template MinimizationReport minimizeNear(Packing<long double>&, Interaction<long double>&,
+                                         const MinimizerSettings&,
+                                         const LinearResponse<long double>*,
+                                         std::shared_ptr<const LinearResponse<long double>>&);
 
 } // namespace jamscope

@@ -1,12 +1,21 @@
 #include "observables/Measurement.hpp"
-#include "packing/Interaction.hpp"
 #include "minimization/LinearResponse.hpp"
+#include "packing/Interaction.hpp"
+#include <memory>
 
 namespace jamscope {
 
 template <class Real>
 Measurement<Real> measure(const Packing<Real>& p) {
     p.validate();
+    Interaction<Real> interaction;
+    return measure(StateObservation<Real>(p, Ensemble::FixedPhi, interaction));
+}
+
+template <class Real>
+Measurement<Real> measure(const StateObservation<Real>& o) {
+    const Packing<Real>& p = o.packing();
+    const ContactNetwork<Real>& network = o.network();
     Measurement<Real> m;
     m.N = p.size();
     m.phi = p.packingFraction();
@@ -17,8 +26,6 @@ Measurement<Real> measure(const Packing<Real>& p) {
     m.Ly = p.box.Ly;
     m.meanDiameter = p.meanDiameter;
 
-    const std::vector<PairImage> candidates = findPairs(p, Real(0.05) * p.meanDiameter);
-    ContactNetwork<Real> network(p.size(), contactsAmong(p, candidates));
     Vector<Real> f;
     m.energy = forcesOf(network.contacts(), p.alpha, p.size(), f);
     m.forceBalance = forceBalance(f);
@@ -32,7 +39,12 @@ Measurement<Real> measure(const Packing<Real>& p) {
     m.pressure = m.stress.trace() / Real(2);
     m.enthalpy = m.energy + m.pressure * A;
 
-    const LinearResponse<Real> response(p, network);
+    // The moduli are those at fixed box: an observation at fixed pressure is factored again
+    // without its box row (its contacts are not searched again).
+    std::unique_ptr<const LinearResponse<Real>> fixedBox;
+    if (o.ensemble() != Ensemble::FixedPhi)
+        fixedBox = std::make_unique<const LinearResponse<Real>>(p, network, Ensemble::FixedPhi);
+    const LinearResponse<Real>& response = fixedBox ? *fixedBox : o.response();
     m.stable = response.stable();
     const auto shear = response.respond(Strain::Shear);
     m.shearStress = -shear.first / A;
@@ -61,5 +73,7 @@ Measurement<Real> measure(const Packing<Real>& p) {
 
 template Measurement<double> measure(const Packing<double>&);
 template Measurement<long double> measure(const Packing<long double>&);
+template Measurement<double> measure(const StateObservation<double>&);
+template Measurement<long double> measure(const StateObservation<long double>&);
 
 } // namespace jamscope

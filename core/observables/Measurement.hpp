@@ -8,6 +8,7 @@
 //   along the fixed-phi path (box rescaled with eta).
 // Each modulus is given as its affine part and as the total along the quasistatic path (linear
 // response). Moduli use the backbone (non-rattler) contacts; U, p and stresses use all contacts.
+#include "observables/StateObservation.hpp"
 #include "packing/ContactNetwork.hpp"
 #include "packing/Packing.hpp"
 #include <string>
@@ -32,7 +33,12 @@ struct Measurement {
     std::string network; ///< contact-network identity
 };
 
+/// Every observable of p (validated first).
 template <class Real>
 Measurement<Real> measure(const Packing<Real>& p);
+/// The same from an observation of the state (its contacts not searched again; the moduli at
+/// fixed box reuse its factorization when it was made at fixed phi).
+template <class Real>
+Measurement<Real> measure(const StateObservation<Real>& observation);
 
 } // namespace jamscope

@@ -3,6 +3,7 @@
 #include "minimization/LinearResponse.hpp"
 #include "minimization/Minimizer.hpp"
 #include "minimization/NewtonPolish.hpp"
+#include <memory>
 
 namespace jamscope {
 
@@ -13,8 +14,11 @@ QuasistaticProtocol<Real>::QuasistaticProtocol(Packing<Real> initial, ProtocolSp
     spec_.minimizer.ensemble = spec_.ensemble;
     spec_.minimizer.targetPressure = spec_.targetPressure;
     state_.validate();
-    Interaction<Real> interaction;
-    const MinimizationReport r = minimize(state_, interaction, spec_.minimizer);
+    MinimizationReport r;
+    {
+        auto lease = reuse_.lease();
+        r = minimize(state_, lease.interaction(), spec_.minimizer);
+    }
     record_ = analyze(state_, r);
 }
 
@@ -71,8 +75,15 @@ Packing<Real> QuasistaticProtocol<Real>::stepFrom(const Packing<Real>& from, dou
     else
         applyAffineStep(p, dq);
     p.validate();
-    Interaction<Real> interaction;
-    const MinimizationReport r = minimize(p, interaction, spec_.minimizer);
+    auto lease = reuse_.lease();
+    // From the factorization of the start (if it is known), one or two chord steps usually reach
+    // the minimum; its response (one factorization) then serves for its record and the next step.
+    const auto nearby = lease.find(from, spec_.ensemble);
+    std::shared_ptr<const LinearResponse<Real>> response;
+    const MinimizationReport r =
+        minimizeNear(p, lease.interaction(), spec_.minimizer, nearby.get(), response);
+    if (response)
+        lease.remember(std::move(response));
     if (report)
         *report = r;
     return p;
@@ -94,13 +105,37 @@ const StateRecord<Real>& QuasistaticProtocol<Real>::step(double dq) {
 }
 
 template <class Real>
+StateObservation<Real> QuasistaticProtocol<Real>::observe(const Packing<Real>& p) const {
+    auto lease = reuse_.lease();
+    if (auto known = lease.find(p, spec_.ensemble))
+        return StateObservation<Real>(std::move(known));
+    const ContactNetwork<Real> network(p.size(), lease.interaction().contacts(p));
+    auto response = std::make_shared<const LinearResponse<Real>>(
+        p, network, spec_.ensemble, lease.like(network, spec_.ensemble));
+    lease.remember(response);
+    return StateObservation<Real>(std::move(response));
+}
+
+template <class Real>
+std::shared_ptr<const LinearResponse<Real>>
+QuasistaticProtocol<Real>::knownResponse(const Packing<Real>& p) const {
+    return reuse_.lease().find(p, spec_.ensemble);
+}
+
+template <class Real>
 StateRecord<Real> QuasistaticProtocol<Real>::analyze(const Packing<Real>& p,
                                                      const MinimizationReport& report) const {
+    return analyze(observe(p), report);
+}
+
+template <class Real>
+StateRecord<Real> QuasistaticProtocol<Real>::analyze(const StateObservation<Real>& o,
+                                                     const MinimizationReport& report) const {
+    const Packing<Real>& p = o.packing();
+    const ContactNetwork<Real>& network = o.network();
     StateRecord<Real> r;
     r.strain = strainOf(p);
     r.status = report.status;
-    const ContactNetwork<Real> network(p.size(),
-                                       contactsAmong(p, findPairs(p, Real(0.05) * p.meanDiameter)));
     const Real A = p.box.area();
     r.area = A;
     r.phi = p.packingFraction();
@@ -110,7 +145,7 @@ StateRecord<Real> QuasistaticProtocol<Real>::analyze(const Packing<Real>& p,
         r.potentialEnergy +
         (spec_.ensemble == Ensemble::FixedPressure ? Real(spec_.targetPressure) * A : Real(0));
     r.gradient = gradientMeasure(p, network.contacts(), spec_.ensemble, spec_.targetPressure);
-    const LinearResponse<Real> response(p, network, spec_.ensemble);
+    const LinearResponse<Real>& response = o.response();
     r.stable = response.stable();
     const StrainResponse<Real> s = response.respond(responseStrain(spec_));
     if (spec_.protocol == Protocol::Compression) {

@@ -5,6 +5,8 @@
 // fixed pressure), stress and modulus for its own strain (total along the path and affine), the
 // contact network and the motion field dr/dq. The record also predicts the next state by linear
 // response, which event classification and the adaptive stepper compare against.
+#include "minimization/ResponseCache.hpp"
+#include "observables/StateObservation.hpp"
 #include "packing/ContactNetwork.hpp"
 #include "packing/Interaction.hpp"
 #include "protocols/Protocol.hpp"
@@ -64,6 +66,16 @@ public:
 
     /// Describes a minimized state.
     StateRecord<Real> analyze(const Packing<Real>& p, const MinimizationReport& report) const;
+    /// The same from the state's observation (its contacts, network and response, computed once).
+    StateRecord<Real> analyze(const StateObservation<Real>& o,
+                              const MinimizationReport& report) const;
+    /// The observation of a state in the protocol's ensemble: the one its minimization ended with
+    /// if the state was reached by a step of this protocol (no new contact search or
+    /// factorization), else computed now.
+    StateObservation<Real> observe(const Packing<Real>& p) const;
+    /// The response of exactly this state if this protocol has it at hand, else null (nothing is
+    /// computed).
+    std::shared_ptr<const LinearResponse<Real>> knownResponse(const Packing<Real>& p) const;
     /// The linear-response prediction of the state at q + dq: affine map plus dq * dr/dq (and the
     /// box change dq * dA/dq at fixed pressure).
     Packing<Real> predict(const Packing<Real>& p, const StateRecord<Real>& r, double dq) const;
@@ -74,6 +86,7 @@ private:
     ProtocolSpec spec_;
     Packing<Real> state_;
     StateRecord<Real> record_;
+    ResponseCache<Real> reuse_; // factorizations and neighbour list from one state to the next
 };
 
 } // namespace jamscope

@@ -31,9 +31,12 @@ std::size_t frameBytes(const Frame& f) {
     return bytes;
 }
 
+namespace {
+
 template <class Real>
-Frame makeFrame(const QuasistaticProtocol<Real>& protocol, const Packing<Real>& p,
-                const StateRecord<Real>& r, long index, bool withMotion) {
+Frame frameOf(const QuasistaticProtocol<Real>& protocol, const Packing<Real>& p,
+              const std::vector<Contact<Real>>& contacts, const StateRecord<Real>& r, long index,
+              bool withMotion) {
     Frame f;
     f.index = index;
     f.protocol = protocol.spec().protocol;
@@ -62,8 +65,6 @@ Frame makeFrame(const QuasistaticProtocol<Real>& protocol, const Packing<Real>& 
         f.delta[i] = double(p.delta[i]);
     }
     const PowerLawRepulsion<Real> v(p.alpha);
-    const std::vector<Contact<Real>> contacts =
-        contactsAmong(p, findPairs(p, Real(0.05) * p.meanDiameter));
     f.contacts.reserve(contacts.size());
     const double pi = 3.14159265358979323846;
     for (const auto& c : contacts) {
@@ -116,9 +117,33 @@ Frame makeFrame(const QuasistaticProtocol<Real>& protocol, const Packing<Real>& 
     return f;
 }
 
+} // namespace
+
+template <class Real>
+Frame makeFrame(const QuasistaticProtocol<Real>& protocol, const Packing<Real>& p,
+                const StateRecord<Real>& r, long index, bool withMotion) {
+    // The contacts its minimization found, if the protocol still has them (the usual case: the
+    // frame of the state just reached); else a search.
+    if (const auto known = protocol.knownResponse(p))
+        return frameOf(protocol, p, known->network().contacts(), r, index, withMotion);
+    return frameOf(protocol, p, contactsAmong(p, findPairs(p, Real(0.05) * p.meanDiameter)), r,
+                   index, withMotion);
+}
+
+template <class Real>
+Frame makeFrame(const QuasistaticProtocol<Real>& protocol, const StateObservation<Real>& o,
+                const StateRecord<Real>& r, long index, bool withMotion) {
+    return frameOf(protocol, o.packing(), o.network().contacts(), r, index, withMotion);
+}
+
 template Frame makeFrame(const QuasistaticProtocol<double>&, const Packing<double>&,
                          const StateRecord<double>&, long, bool);
 template Frame makeFrame(const QuasistaticProtocol<long double>&, const Packing<long double>&,
                          const StateRecord<long double>&, long, bool);
+template Frame makeFrame(const QuasistaticProtocol<double>&, const StateObservation<double>&,
+                         const StateRecord<double>&, long, bool);
+template Frame makeFrame(const QuasistaticProtocol<long double>&,
+                         const StateObservation<long double>&, const StateRecord<long double>&,
+                         long, bool);
 
 } // namespace jamscope

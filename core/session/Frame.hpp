@@ -65,5 +65,9 @@ std::size_t frameBytes(const Frame& frame);
 template <class Real>
 Frame makeFrame(const QuasistaticProtocol<Real>& protocol, const Packing<Real>& state,
                 const StateRecord<Real>& record, long index, bool withMotion);
+/// The same from the state's observation (its contacts as found once).
+template <class Real>
+Frame makeFrame(const QuasistaticProtocol<Real>& protocol, const StateObservation<Real>& state,
+                const StateRecord<Real>& record, long index, bool withMotion);
 
 } // namespace jamscope

@@ -1,12 +1,12 @@
 // Minimization and the jamming generator: the paper's stopping rule sum_i |f_i| < 1e-14 (Sec. II),
 // the precision floors of DESIGN.md section 2, and every failure reported as a status.
-#include "packing/ContactNetwork.hpp"
 #include "Error.hpp"
 #include "generation/HexagonalCrystal.hpp"
 #include "generation/JammingGenerator.hpp"
-#include "observables/Measurement.hpp"
 #include "minimization/Minimizer.hpp"
 #include "minimization/NewtonPolish.hpp"
+#include "observables/Measurement.hpp"
+#include "packing/ContactNetwork.hpp"
 #include <QtTest>
 #include <random>
 
@@ -38,6 +38,23 @@ MinimizationReport minimizeToPaperTolerance(Packing<double>& p) {
     MinimizerSettings s;
     s.tolerance = 1e-14;
     return minimize(p, s);
+}
+
+// The LAMMPS-style benchmark start (issue 10): a bidisperse 50:50 packing, diameter ratio 1.4
+// (sigma = 1 -/+ eta/2 with eta = 1/3), at phi = 0.86, disks placed uniformly at random.
+template <class Real>
+Packing<Real> randomBidisperse(int n, std::uint64_t seed) {
+    Packing<Real> p;
+    p.eta = Real(1) / Real(3);
+    p.delta.resize(n);
+    for (int i = 0; i < n; ++i)
+        p.delta[i] = i < n / 2 ? Real(-0.5) : Real(0.5);
+    p.box.Lx = p.box.Ly = std::sqrt(p.diskArea() / Real(0.86));
+    std::mt19937_64 rng(seed);
+    p.positions.resize(2 * n);
+    for (int k = 0; k < 2 * n; ++k)
+        p.positions[k] = Real((rng() >> 11) * 0x1.0p-53) * p.box.Lx;
+    return p;
 }
 
 } // namespace
@@ -143,6 +160,28 @@ private slots:
         // It returns to the same minimum, the same contact network.
         QCOMPARE(QString::fromStdString(measure(p).network),
                  QString::fromStdString(measure(r.packing).network));
+    }
+
+    // From a random start (overlaps up to complete), minimize() reaches the paper's 1e-14 in
+    // long double and stops at the floor in double (N L eps / 2 = 5.7e-14 at N = 64), each with
+    // the status that says so, in a stable jammed minimum.
+    void randomStartReachesTheToleranceInBothPrecisions() {
+        auto check = [](auto zero, MinimizationStatus expected) {
+            using Real = decltype(zero);
+            Packing<Real> p = randomBidisperse<Real>(64, 5);
+            MinimizerSettings s;
+            s.tolerance = 1e-14;
+            const MinimizationReport r = minimize(p, s);
+            QCOMPARE(name(r.status), name(expected));
+            const Measurement<Real> m = measure(p);
+            QVERIFY(m.stable && m.jamming != Jamming::Unjammed);
+            if (expected == MinimizationStatus::Converged)
+                QVERIFY(m.forceBalance < 1e-14);
+            else
+                QVERIFY(m.forceBalance < 100 * r.floorEstimate && r.forceBalance > 1e-14);
+        };
+        check(0.0L, MinimizationStatus::Converged);
+        check(0.0, MinimizationStatus::PrecisionFloor);
     }
 
     // FIRE alone and FIRE + Newton find the same minimum from the same start.

@@ -81,6 +81,41 @@ private slots:
         QVERIFY(std::abs(r.records.back().strain - target) < 1e-15);
     }
 
+    // A state reached by a step is observed with the factorization its minimization ended with
+    // (chord steps on the previous state's factorization, then one factorization at the final
+    // state, kept by the protocol). Its record equals that of the same state analysed by a new
+    // protocol, which searches the contacts and factors again: the moduli, stress and motion
+    // field to 1e-12 relative, in all five deformations.
+    void reusedFactorizationGivesTheSameRecord_data() { constraintsAreKept_data(); }
+    void reusedFactorizationGivesTheSameRecord() {
+        QFETCH(int, protocol);
+        QFETCH(int, ensemble);
+        const ProtocolSpec spec =
+            fixtures::spec(Protocol(protocol), Ensemble(ensemble),
+                           Ensemble(ensemble) == Ensemble::FixedPressure ? 1e-3 : 0);
+        QuasistaticProtocol<Real> proto(fixtures::jammed(1e-3), spec);
+        for (int k = 0; k < 3; ++k) {
+            const StateRecord<Real> r = proto.step(1e-5);
+            QVERIFY(proto.knownResponse(proto.state()) != nullptr);
+            const QuasistaticProtocol<Real> fresh(proto.state(), r, spec);
+            QVERIFY(fresh.knownResponse(proto.state()) == nullptr);
+            MinimizationReport report;
+            report.status = r.status;
+            const StateRecord<Real> again = fresh.analyze(proto.state(), report);
+            QCOMPARE(QString::fromStdString(again.network), QString::fromStdString(r.network));
+            QCOMPARE(again.stable, r.stable);
+            const auto close = [](Real a, Real b) {
+                return std::abs(a - b) <= Real(1e-12) * std::max(std::abs(a), std::abs(b));
+            };
+            QVERIFY(close(again.modulus, r.modulus));
+            QVERIFY(close(again.modulusAffine, r.modulusAffine));
+            QVERIFY(close(again.stress, r.stress));
+            QVERIFY(close(again.boxRate, r.boxRate));
+            QVERIFY((again.motion - r.motion).cwiseAbs().maxCoeff() <=
+                    Real(1e-12) * r.motion.cwiseAbs().maxCoeff());
+        }
+    }
+
     // Lees-Edwards consistency: the affine shear map by +g then -g returns the state, and the
     // packing's energy does not depend on where the box is cut.
     void shearMapIsLeesEdwardsConsistent() {
