@@ -4,13 +4,36 @@ add_library(jamscope_core STATIC
   generation/HexagonalCrystal.cpp
   generation/JammingGenerator.cpp
   io/AtomicFile.cpp
+  io/CsvFile.cpp
   io/EventsFile.cpp
   io/ExtendedXyzFile.cpp
+  io/ExtendedXyzTrajectory.cpp
+  io/FileFormat.cpp
   io/FrameImage.cpp
   io/H5mdFile.cpp
+  io/LammpsAtoms.cpp
+  io/LammpsDataFile.cpp
+  io/LammpsDumpFile.cpp
+  io/ObservableFields.cpp
+  io/LandscapeFile.cpp
   io/PackingFile.cpp
+  io/PvdFile.cpp
   io/ScratchFile.cpp
+  io/TextFile.cpp
+  io/TrajectoryEvents.cpp
   io/TrajectoryFile.cpp
+  io/VtpFile.cpp
+  landscape/BoundaryLines.cpp
+  landscape/Boundaries.cpp
+  landscape/Column.cpp
+  landscape/Families.cpp
+  landscape/Landscape.cpp
+  landscape/LandscapeAnalysis.cpp
+  landscape/LandscapePreset.cpp
+  landscape/LandscapeSpec.cpp
+  landscape/ParallelFor.cpp
+  landscape/Seam.cpp
+  landscape/StrainSensitivity.cpp
   minimization/FireMinimizer.cpp
   minimization/LinearResponse.cpp
   minimization/Minimizer.cpp
@@ -31,6 +54,7 @@ add_library(jamscope_core STATIC
   session/Frame.cpp
   session/FrameHistory.cpp
   session/Session.cpp
+  session/StoredFrame.cpp
 )
 target_include_directories(jamscope_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_source_files_properties(protocols/Preset.cpp PROPERTIES

@@ -3,8 +3,13 @@ add_executable(jamscope-cli
   Arguments.cpp
   ConvertCommand.cpp
   GenerateCommand.cpp
+  InputOptions.cpp
+  LandscapeCommand.cpp
+  LandscapeReport.cpp
   MeasureCommand.cpp
   MinimizeCommand.cpp
+  OutputFiles.cpp
+  Progress.cpp
   StrainCommand.cpp
 )
-target_link_libraries(jamscope-cli PRIVATE jamscope_core)
+target_link_libraries(jamscope-cli PRIVATE jamscope_core jamscope_exit_codes)

@@ -1,15 +1,17 @@
 // The live plots, the event table, the timeline and the status panel, fed with frames of a real
 // run: the hexagonal crystal under polydispersity strain at fixed phi (48 contacts against 31
 // isostatic, a few point changes up to eta = 0.05).
+#include "AxisTicks.hpp"
 #include "EventTable.hpp"
-#include "session/Frame.hpp"
-#include "generation/HexagonalCrystal.hpp"
 #include "PlotPanel.hpp"
 #include "PlotPanelStyle.hpp"
 #include "StatusPanel.hpp"
-#include "protocols/StrainRun.hpp"
 #include "Timeline.hpp"
+#include "generation/HexagonalCrystal.hpp"
+#include "protocols/StrainRun.hpp"
+#include "session/Frame.hpp"
 
+#include <QCategoryAxis>
 #include <QChart>
 #include <QChartView>
 #include <QFile>
@@ -160,9 +162,59 @@ private slots:
             QVERIFY(y <= std::max(a.modulus, b.modulus) + 1e-15);
         }
         QCOMPARE(panel.curveName(PlotPanel::EnergyCurve), QString("U"));
-        QCOMPARE(panel.curveName(PlotPanel::StressCurve), QString("Σ"));
-        QCOMPARE(panel.curveName(PlotPanel::ModulusCurve), QString("G"));
+        QCOMPARE(panel.curveName(PlotPanel::StressCurve), QString("Σ_η"));
+        QCOMPARE(panel.curveName(PlotPanel::ModulusCurve), QString("G_η"));
+        QCOMPARE(panel.chart(PlotPanel::ModulusPlot)->title(), QString("G_η at fixed φ"));
         QCOMPARE(panel.axisY(PlotPanel::ContactPlot)->titleText(), QString("z − z_iso"));
+    }
+
+    // Round ticks (issue 11, item 11): 0 is exactly 0, labels have the digits that tell them
+    // apart and no more, and the strain axis has at most three.
+    void roundTicksAreExactAndShort() {
+        double lo = -0.1 + 1e-17, hi = 0.3 - 2e-17;
+        AxisTicks t = roundRange(lo, hi, 5);
+        QCOMPARE(t.labels, QStringList({"-0.1", "0", "0.1", "0.2", "0.3"}));
+        QVERIFY(t.values[1] == 0.0);
+        QCOMPARE(lo, -0.1);
+        lo = -4.1e-7;
+        hi = 4.3e-7;
+        t = roundRange(lo, hi, 5);
+        QCOMPARE(t.labels, QStringList({"-5e-07", "0", "5e-07"}));
+        QCOMPARE(roundTicks(0, 0.00388779, 3).labels, QStringList({"0", "0.002"}));
+        QCOMPARE(roundTicks(0, 0.004, 3).labels, QStringList({"0", "0.002", "0.004"}));
+        QCOMPARE(roundTicks(0.38, 0.383, 3).labels, QStringList({"0.38", "0.382"}));
+        QCOMPARE(roundTicks(1000.001, 1000.003, 3).labels,
+                 QStringList({"1000.001", "1000.002", "1000.003"}));
+        QVERIFY(roundTicks(1, 1, 3).values.empty());
+        QVERIFY(roundTicks(0, std::nan(""), 3).values.empty());
+    }
+
+    // On the plots: every y axis labelled at round multiples of its step, 0 shown as "0" when
+    // the range holds it; the strain axis at most three labels. One legend line above the plots,
+    // the charts' own hidden on screen.
+    void axesAndLegendOnScreen() {
+        PlotPanel panel;
+        panel.setFrames(s_.frames);
+        for (int p = 0; p < PlotPanel::plotCount; ++p) {
+            for (QValueAxis* a :
+                 {panel.axisY(PlotPanel::Plot(p)), panel.axisX(PlotPanel::Plot(p))}) {
+                auto* axis = qobject_cast<QCategoryAxis*>(a);
+                QVERIFY(axis);
+                const QStringList labels = axis->categoriesLabels();
+                QVERIFY(labels.size() >= 1 &&
+                        labels.size() <= (a == panel.axisX(PlotPanel::Plot(p)) ? 3 : 4));
+                for (const QString& l : labels) {
+                    QVERIFY2(!l.contains("e-1") || std::abs(l.toDouble()) > 1e-12, qPrintable(l));
+                    QVERIFY(l.size() <= 8);
+                }
+                if (axis->min() < 0 && axis->max() > 0 && axis == panel.axisY(PlotPanel::Plot(p)))
+                    QVERIFY2(labels.contains("0"), qPrintable(labels.join(' ')));
+            }
+            QVERIFY(!panel.chart(PlotPanel::Plot(p))->legend()->isVisible());
+        }
+        QVERIFY(panel.legendText().contains("point change") &&
+                panel.legendText().contains("jump change") &&
+                panel.legendText().contains("G_η affine"));
     }
 
     void labelsFollowTheProtocol() {
@@ -181,7 +233,11 @@ private slots:
         panel.setFrames({std::make_shared<const Frame>(f)});
         QCOMPARE(panel.axisX(PlotPanel::EnergyPlot)->titleText(), QString("γ"));
         QCOMPARE(panel.curveName(PlotPanel::EnergyCurve), QString("H"));
-        QCOMPARE(panel.curveName(PlotPanel::ModulusCurve), QString("G"));
+        QCOMPARE(panel.curveName(PlotPanel::ModulusCurve), QString("G_γ"));
+        // Named exactly: the second derivative of H along the fixed-pressure path.
+        QCOMPARE(panel.chart(PlotPanel::ModulusPlot)->title(),
+                 QString("G_γ along the fixed-p path"));
+        QVERIFY(panel.chartView(PlotPanel::ModulusPlot)->toolTip().contains("(1/A) d²H/dγ²"));
     }
 
     void jumpMarkersAreRed() {
@@ -332,7 +388,7 @@ private slots:
             QVERIFY(!panel.chart(PlotPanel::Plot(p))->legend()->markers(c)[0]->isVisible());
         }
         const QString text = panel.hoverText(PlotPanel::ModulusCurve, QPointF(0.0125, 0.0678));
-        QVERIFY2(text.contains("η = 0.0125") && text.contains("G = 0.0678"), qPrintable(text));
+        QVERIFY2(text.contains("η = 0.0125") && text.contains("G_η = 0.0678"), qPrintable(text));
         // U is drawn as U - U0; hovering shows both, and the title gives U0.
         const double u0 = s_.frames[0]->energy;
         const QString energy = panel.hoverText(PlotPanel::EnergyCurve, QPointF(0.01, 2e-9));
@@ -399,12 +455,16 @@ private slots:
             }
         QVERIFY2(dark > 1000, qPrintable(QString::number(dark)));
         QVERIFY2(blue > 20, qPrintable(QString::number(blue)));
-        // The legend shows both kinds of change, not the cursor.
+        // The charts' legends, drawn in exports (hidden on screen), show both kinds of change,
+        // not the cursor.
         for (int p = 0; p < PlotPanel::plotCount; ++p) {
             QLegend* legend = panel.chart(PlotPanel::Plot(p))->legend();
+            QVERIFY(!legend->isVisible());
+            legend->show();
             for (ChangeType t : {ChangeType::Point, ChangeType::Jump})
                 QVERIFY(legend->markers(panel.eventSeries(PlotPanel::Plot(p), t))[0]->isVisible());
             QVERIFY(!legend->markers(panel.cursorSeries(PlotPanel::Plot(p)))[0]->isVisible());
+            legend->hide();
         }
         // The panel on screen is untouched by the export.
         QCOMPARE(panel.chartView(PlotPanel::EnergyPlot)->chart()->size().toSize(),
@@ -574,16 +634,40 @@ private slots:
         QVERIFY2(text.contains("force balance"), qPrintable(text));
         QVERIFY(!text.contains("p_t"));
         QVERIFY(!panel.warningVisible());
-        QVERIFY(!text.contains("G < 0"));
+        // The modulus is named exactly: which derivative, along which path (issue 11, item 9).
+        QVERIFY2(text.contains("G_η = ") && text.contains("at fixed φ: (1/A) d²U/dη²"),
+                 qPrintable(text));
 
+        // A negative modulus of a stable state is a plain note, not a warning.
+        Frame negative = *s_.frames[0];
+        negative.modulus = -0.1;
+        negative.stable = true;
+        panel.setFrame(std::make_shared<const Frame>(negative));
+        QVERIFY(!panel.warningVisible());
+        QVERIFY2(panel.text().contains("G_η < 0 at fixed φ") && panel.text().contains("stable"),
+                 qPrintable(panel.text()));
+        QVERIFY(!panel.text().contains("unstable"));
+        // The warning is for a Hessian that is not positive definite, whatever the modulus.
         Frame unstable = *s_.frames[0];
-        unstable.modulus = -0.1;
+        unstable.stable = false;
         panel.setFrame(std::make_shared<const Frame>(unstable));
         QVERIFY(panel.warningVisible());
-        QVERIFY2(panel.text().contains("G < 0: unstable"), qPrintable(panel.text()));
-        unstable.protocol = Protocol::Shear;
+        QCOMPARE(
+            panel.warningText(),
+            QString("Unstable: the Hessian is not positive definite (a saddle, not a minimum)"));
+        unstable.jamming = Jamming::Unjammed;
         panel.setFrame(std::make_shared<const Frame>(unstable));
-        QVERIFY(panel.warningText() == "G < 0: unstable to shear at this box shape");
+        QVERIFY(panel.warningText().startsWith("Unjammed"));
+        // Shear along the fixed-pressure path, one rattler.
+        Frame shear = *s_.frames[0];
+        shear.protocol = Protocol::Shear;
+        shear.ensemble = Ensemble::FixedPressure;
+        shear.rattlers = 1;
+        panel.setFrame(std::make_shared<const Frame>(shear));
+        QVERIFY2(panel.text().contains("G_γ = ") &&
+                     panel.text().contains("along the fixed-p path: (1/A) d²H/dγ²") &&
+                     panel.text().contains("(1 rattler)"),
+                 qPrintable(panel.text()));
 
         Frame pressure = *s_.frames[0];
         pressure.ensemble = Ensemble::FixedPressure;
