@@ -17,8 +17,8 @@ public:
     /// What an output holds, which fixes the extensions it may have (io/FileFormat.hpp):
     /// Packing: .h5, .xyz, .data, .vtp (and their aliases); Trajectory: .h5 (H5MD);
     /// Events: .json or .csv; Series (what a trajectory converts to): a Packing format, .pvd or
-    /// .csv.
-    enum class Kind { Packing, Trajectory, Events, Series };
+    /// .csv; Picture: .png, .svg or .pdf; Movie: .mp4 or .gif (MediaFormats.hpp).
+    enum class Kind { Packing, Trajectory, Events, Series, Picture, Movie };
 
     explicit OutputFiles(std::string command) : command_(std::move(command)) {}
 
