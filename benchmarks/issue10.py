@@ -94,12 +94,17 @@ def strain_run(build, a, file, ensemble, to, tag):
     m = re.search(r"(\d+) steps, (\d+) minimizations, (\d+) point and (\d+) jump", out)
     if code != 0 or not m:
         raise RuntimeError("%s strain failed (%d): %s %s" % (build.name, code, out, err[-500:]))
-    # The fixed cost (reading, the first minimization, writing): the same command to strain 0.
-    zero = build("strain", *(args[:6] + ["0"] + args[7:]))
+    events = json.load(open(ev))
+    # The fixed cost (reading, the first minimization, writing): the same command to strain 0,
+    # into files of its own (it must not overwrite the run's events).
+    zero_args = args[:6] + ["0"] + args[7:]
+    zero_args[zero_args.index("-o") + 1] = path(a.work, "traj-%s-zero.h5" % tag)
+    zero_args[zero_args.index("--events") + 1] = path(a.work, "events-%s-zero.json" % tag)
+    zero = build("strain", *zero_args)
     if zero[4] != 0:
         raise RuntimeError("%s strain to 0 failed: %s" % (build.name, zero[1][-500:]))
     return dict(wall=wall, cpu=cpu, steps=int(m.group(1)), minimizations=int(m.group(2)),
-                events=json.load(open(ev)), fixed=zero[3])
+                events=events, fixed=zero[3])
 
 
 def same_events(x, y):
