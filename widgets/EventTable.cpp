@@ -216,6 +216,9 @@ void EventTable::addEvents(const std::vector<ContactChange>& events, long frameI
     const QScrollBar* bar = verticalScrollBar();
     const bool follow = bar->value() == bar->maximum();
     model_->addEvents(events, frameIndex);
+    // The header sizes its sections to their contents only when the columns change, not when
+    // rows arrive: a wider value in a later row was elided ("-0.004..." under ΔG).
+    resizeColumnsToContents();
     if (follow)
         scrollToBottom();
 }

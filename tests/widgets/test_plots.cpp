@@ -510,6 +510,31 @@ private slots:
         QVERIFY(panel.errorString().isEmpty());
     }
 
+    // Every cell shows its whole text (issue 11, item 11: "ΔG cut in the events table"): the
+    // columns widen as rows arrive one frame at a time, also after the table is on screen.
+    void eventTableColumnsFitTheirText() {
+        EventTable table;
+        table.resize(900, 300);
+        table.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&table));
+        EventTableModel* m = table.eventModel();
+        for (const auto& f : s_.frames) {
+            table.addEvents(f->events, f->index);
+            QCoreApplication::processEvents();
+        }
+        QVERIFY(m->rowCount() > 1);
+        const QFontMetrics fm = table.fontMetrics();
+        for (int c = 0; c + 1 < m->columnCount(); ++c)
+            for (int r = 0; r < m->rowCount(); ++r) {
+                const QString text = m->data(m->index(r, c)).toString();
+                QVERIFY2(table.columnWidth(c) >= fm.horizontalAdvance(text),
+                         qPrintable(QString("column %1 is %2 px for '%3'")
+                                        .arg(c)
+                                        .arg(table.columnWidth(c))
+                                        .arg(text)));
+            }
+    }
+
     void eventTableRowsAndSelection() {
         EventTable table;
         for (const auto& f : s_.frames)
