@@ -44,13 +44,23 @@ public:
         if (format == MovieFormat::Mp4 && (size.width() % 2 || size.height() % 2))
             throw BadInput("an MP4 (H.264, yuv420p) needs an even width and height, got " +
                            std::to_string(size.width()) + "x" + std::to_string(size.height()));
-        QStringList args{"-nostdin",   "-y",
-                         "-loglevel",  "error",
-                         "-f",         "rawvideo",
-                         "-pix_fmt",   "rgba",
-                         "-s",         QStringLiteral("%1x%2").arg(size.width()).arg(size.height()),
-                         "-framerate", QString::number(fps, 'g', 10),
-                         "-i",         "pipe:0",
+        // -xerror: an error writing the output (a full disk) ends ffmpeg with a failure; without
+        // it ffmpeg 5 reports the error and exits 0, leaving a truncated movie.
+        QStringList args{"-nostdin",
+                         "-y",
+                         "-xerror",
+                         "-loglevel",
+                         "error",
+                         "-f",
+                         "rawvideo",
+                         "-pix_fmt",
+                         "rgba",
+                         "-s",
+                         QStringLiteral("%1x%2").arg(size.width()).arg(size.height()),
+                         "-framerate",
+                         QString::number(fps, 'g', 10),
+                         "-i",
+                         "pipe:0",
                          "-an"};
         if (format == MovieFormat::Mp4)
             args << "-c:v"
@@ -107,7 +117,9 @@ public:
         if (!process_.waitForFinished(600000))
             fail("ffmpeg did not finish");
         collectErrors();
-        if (process_.exitStatus() != QProcess::NormalExit || process_.exitCode() != 0)
+        // At -loglevel error anything ffmpeg says is an error, even with exit code 0.
+        if (process_.exitStatus() != QProcess::NormalExit || process_.exitCode() != 0 ||
+            !errors_.trimmed().isEmpty())
             fail("ffmpeg failed");
     }
 
