@@ -78,6 +78,9 @@ QByteArray svgBytes(const ImageRequest& r, const Painting& painting) {
     QSvgGenerator svg;
     svg.setOutputDevice(&buffer);
     svg.setSize(r.size);
+    // 96 DPI, the CSS pixel: the file's width and height (in mm) are then r.size pixels in a
+    // browser, Inkscape or rsvg-convert (Qt's default, 72, made them a third larger).
+    svg.setResolution(96);
     svg.setViewBox(QRect(QPoint(0, 0), r.size));
     svg.setTitle(r.title);
     svg.setDescription(r.description);
