@@ -20,3 +20,10 @@ if(TARGET jamscope)
   target_link_libraries(test_headless PRIVATE Qt6::Gui)
   add_dependencies(test_headless jamscope)
 endif()
+jamscope_add_test(test_render_cli test_render_cli.cpp CliFaults.hpp ../common/ImageDifference.hpp)
+# forkpty (CliFaults.hpp) is in libutil before glibc 2.34.
+target_link_libraries(test_render_cli PRIVATE jamscope_exit_codes util Qt6::Gui)
+target_compile_definitions(test_render_cli PRIVATE
+  JAMSCOPE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
+  JAMSCOPE_BASELINES="${PROJECT_SOURCE_DIR}/tests/baselines")
+add_dependencies(test_render_cli jamscope-cli)

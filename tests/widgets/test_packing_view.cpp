@@ -7,6 +7,7 @@
 // is always written next to the test binary (<name>.actual.png) for inspection; with
 // JAMSCOPE_UPDATE_BASELINES=1 it is also copied over the reference (the test still fails on that
 // run if the reference was missing or differed).
+#include "../common/ImageDifference.hpp"
 #include "PackingGeometry.hpp"
 #include "PackingView.hpp"
 #include "generation/HexagonalCrystal.hpp"
@@ -78,30 +79,6 @@ double cellPixelArea(const PackingView& v, const Frame& f) {
     const QPointF b = v.mapFromWorld({f.gamma * f.Lx, f.Ly});
     const QPointF e1 = a - o, e2 = b - o;
     return std::abs(e1.x() * e2.y() - e1.y() * e2.x());
-}
-
-struct Difference {
-    double meanAbs = 0;   ///< mean |a - b| over pixels and channels, as a fraction of 255
-    double badPixels = 0; ///< fraction of pixels with some channel off by more than 64
-};
-
-Difference compare(const QImage& a, const QImage& b) {
-    Difference d;
-    double sum = 0;
-    long bad = 0;
-    for (int y = 0; y < a.height(); ++y)
-        for (int x = 0; x < a.width(); ++x) {
-            const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
-            const int dr = std::abs(qRed(p) - qRed(q)), dg = std::abs(qGreen(p) - qGreen(q)),
-                      db = std::abs(qBlue(p) - qBlue(q));
-            sum += dr + dg + db;
-            if (std::max({dr, dg, db}) > 64)
-                ++bad;
-        }
-    const double pixels = double(a.width()) * a.height();
-    d.meanAbs = sum / (3 * 255.0 * pixels);
-    d.badPixels = bad / pixels;
-    return d;
 }
 
 void sendWheel(QWidget* w, QPointF pos, int delta) {
@@ -269,7 +246,7 @@ private slots:
                                     "; set JAMSCOPE_UPDATE_BASELINES=1 to store it)"));
         const QImage expected = QImage(ref).convertToFormat(QImage::Format_RGB32);
         QCOMPARE(expected.size(), img.size());
-        const Difference d = compare(img, expected);
+        const ImageDifference d = compareImages(img, expected);
         qInfo("mean abs difference %.4f, bad pixels %.4f", d.meanAbs, d.badPixels);
         QVERIFY2(d.meanAbs < 0.01 && d.badPixels < 0.015,
                  qPrintable(QString("differs from %1: mean %2, bad pixels %3 (rendered: %4)")
@@ -465,7 +442,7 @@ private slots:
             QCOMPARE(img.size(), s);
             QVERIFY(countColor(img, PackingView::uniformDiskColor()) >
                     0.1 * s.width() * s.height());
-            const Difference d = compare(img, expected);
+            const ImageDifference d = compareImages(img, expected);
             QVERIFY2(d.meanAbs < 0.002, qPrintable(QString("mean difference %1").arg(d.meanAbs)));
             // The widget still paints afterwards.
             const long painted = view->paintCount();
