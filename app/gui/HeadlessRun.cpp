@@ -13,6 +13,8 @@ int runHeadless(QApplication& app, MainWindow& window, const HeadlessJob& job) {
     constexpr qint64 timeoutMs = 300000;
     int taken = 0;
     int exitCode = Ok;
+    long syncedAt = -1; ///< the frame count at the last round trip through the engine thread
+    bool syncing = false;
     QTimer poll;
     QElapsedTimer clock;
     clock.start();
@@ -43,6 +45,28 @@ int runHeadless(QApplication& app, MainWindow& window, const HeadlessJob& job) {
         }
         if (window.shownFrame() == nullptr || window.shownFrame()->index + 1 < frames)
             return; // let the window draw the latest frame first
+        // Then a round trip through the engine thread: every signal it sent before (the settings
+        // after a preset's first frame, say) is delivered before the reply, and the next poll
+        // leaves the layouts and plots that these changed time to update. Without it the grab
+        // could catch a window half laid out, different from one run to the next.
+        if (syncedAt != frames) {
+            if (syncing)
+                return;
+            syncing = true;
+            QMetaObject::invokeMethod(
+                window.engine().worker(),
+                [&, frames] {
+                    QMetaObject::invokeMethod(
+                        &app,
+                        [&, frames] {
+                            syncedAt = frames;
+                            syncing = false;
+                        },
+                        Qt::QueuedConnection);
+                },
+                Qt::QueuedConnection);
+            return;
+        }
         const QImage image = window.grab().toImage();
         if (image.size() != job.size)
             return fail(QStringLiteral("the window is %1x%2, not the %3x%4 asked for")
