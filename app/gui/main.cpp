@@ -16,6 +16,8 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QSettings>
+#include <QTemporaryDir>
 #include <cstdlib>
 #include <iostream>
 #include <optional>
@@ -141,6 +143,20 @@ int main(int argc, char** argv) {
     PackingView::setDefaultSurfaceFormat();
     QApplication app(argc, argv);
     setNames();
+    // A headless run neither reads nor writes the user's saved settings (display choices, window
+    // layout, last folder): they go to a folder of its own for the run's length, so that a
+    // screenshot is the same whatever was chosen in the app (issue 9).
+    std::optional<QTemporaryDir> ownSettings;
+    if (o.headless) {
+        ownSettings.emplace();
+        if (!ownSettings->isValid()) {
+            std::cerr << "jamscope: cannot create a temporary folder for the run's settings: "
+                      << ownSettings->errorString().toStdString() << '\n';
+            return Failure;
+        }
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, ownSettings->path());
+        QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, ownSettings->path());
+    }
     MainWindow window;
     window.setHeadless(o.headless.has_value());
     const QSize least = window.minimumSizeHint().expandedTo(window.minimumSize());

@@ -1,6 +1,8 @@
 // jamscope's headless mode: --screenshot renders the main window to a file and exits 0, and any
 // failure (a bad preset, bad arguments, an unwritable file) exits non-zero with a message.
 #include "ProcessRun.hpp"
+#include <QDir>
+#include <QFile>
 #include <QImage>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -58,6 +60,29 @@ private slots:
             }
         QVERIFY2(disk > 500,
                  qPrintable(QString::number(disk))); // a blank or failed render has none
+    }
+
+    // The colouring, contacts and window layout chosen in the app (its saved settings) do not
+    // change a headless screenshot, and the run does not change them (issue 9).
+    void screenshotIndependentOfSavedSettings() {
+        const QString config = dir.filePath("config"), conf = config + "/Jamscope/Jamscope.conf";
+        QDir().mkpath(config + "/Jamscope");
+        const QByteArray saved =
+            "[display]\ncoloring=2\ncontacts=false\nmotion=false\nimages=true\n";
+        QFile f(conf);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(saved);
+        f.close();
+        const QString plain = dir.filePath("plain.png"), set = dir.filePath("set.png");
+        const QStringList args{"--preset", "point", "--size", "1024x700", "--screenshot"};
+        Run r = appWith(args + QStringList{plain}, {{"XDG_CONFIG_HOME", dir.filePath("none")}});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        r = appWith(args + QStringList{set}, {{"XDG_CONFIG_HOME", config}});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QCOMPARE(QImage(set), QImage(plain));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll(), saved);
+        QVERIFY(!QFile::exists(dir.filePath("none")));
     }
 
     void demoStopsAtItsChange() {
