@@ -2,6 +2,8 @@
 #include "Error.hpp"
 #include "io/TrajectoryFile.hpp"
 #include "protocols/Preset.hpp"
+#include "session/StoredFrame.hpp"
+#include <cmath>
 #include <deque>
 
 namespace jamscope {
@@ -14,6 +16,22 @@ public:
     SessionImpl(const Packing<long double>& initial, const SessionSettings& s)
         : settings_(s), protocol_(convertPacking<Real>(initial), s.spec) {
         push(protocol_.state(), protocol_.record(), {});
+    }
+
+    /// The states of a saved run, each with its stored record and the events that reached it.
+    SessionImpl(const Trajectory<Real>& t, const SessionSettings& s,
+                const std::function<void(FramePtr)>& onFrame)
+        : settings_(s), protocol_(t.frames.at(0), StateRecord<Real>{}, s.spec) {
+        for (std::size_t k = 0; k < t.frames.size(); ++k) {
+            std::vector<ContactChange> events;
+            for (const ContactChange& e : t.events)
+                if (e.stepIndex == static_cast<int>(k))
+                    events.push_back(e);
+            push(t.frames[k], storedRecord(protocol_, t, k), std::move(events));
+            if (onFrame)
+                onFrame(current());
+        }
+        restore();
     }
 
     const SessionSettings& settings() const override { return settings_; }
@@ -164,6 +182,30 @@ SessionSettings presetSettings(const Preset& preset, SessionSettings base) {
     base.stopAt = preset.to;
     base.direction = 1;
     return base;
+}
+
+std::unique_ptr<Session> Session::resume(const std::string& path, SessionSettings settings,
+                                         const std::function<void(FramePtr)>& onFrame) {
+    settings.precision = trajectoryPrecision(path);
+    return withPrecision(settings.precision, [&](auto zero) -> std::unique_ptr<Session> {
+        using Real = decltype(zero);
+        const Trajectory<Real> t = readTrajectory<Real>(path);
+        const ProtocolSpec spec = trajectorySpec(t);
+        settings.spec.protocol = spec.protocol;
+        settings.spec.ensemble = spec.ensemble;
+        settings.spec.targetPressure = spec.targetPressure;
+        settings.spec.minimizer.tolerance = paperTolerance(spec.ensemble);
+        // On in the run's own steps and direction: those of its last step.
+        const std::size_t n = t.observables.size();
+        if (n >= 2) {
+            const double last = t.observables[n - 1].strain - t.observables[n - 2].strain;
+            if (last != 0) {
+                settings.step = std::abs(last);
+                settings.direction = last > 0 ? 1 : -1;
+            }
+        }
+        return std::make_unique<SessionImpl<Real>>(t, settings, onFrame);
+    });
 }
 
 std::unique_ptr<Session> Session::create(const Packing<long double>& initial,

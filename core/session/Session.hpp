@@ -40,6 +40,14 @@ public:
     /// In settings.precision.
     static std::unique_ptr<Session> create(const Packing<long double>& initial,
                                            const SessionSettings& settings);
+    /// A session that goes on from a saved trajectory (of `strain -o` or Save session,
+    /// io/TrajectoryFile.hpp), in the file's precision and its protocol, ensemble and target
+    /// pressure, the size and direction of its last step (the rest of settings kept): its history
+    /// holds the states with the observables the file stores and the events of the step that
+    /// reached each (as far as the history's budget allows), the last state current. onFrame
+    /// receives every frame, in order. Throws BadInput naming the file.
+    static std::unique_ptr<Session> resume(const std::string& path, SessionSettings settings,
+                                           const std::function<void(FramePtr)>& onFrame);
     virtual ~Session() = default;
 
     virtual const SessionSettings& settings() const = 0;

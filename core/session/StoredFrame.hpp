@@ -15,6 +15,13 @@ template <class Real>
 Frame stateFrame(const Packing<Real>& p, const ProtocolSpec& spec, long index,
                  bool withMotion = false);
 
+/// The whole record of state k of a trajectory, to continue a run from it: what the protocol's
+/// analysis finds (the contact set, the rattlers, the motion field), with the scalar observables
+/// the file stores put back, so that the run written again stores them unchanged.
+template <class Real>
+StateRecord<Real> storedRecord(const QuasistaticProtocol<Real>& protocol, const Trajectory<Real>& t,
+                               std::size_t k);
+
 /// Frame k of a trajectory (0 <= k < frames), with the contact changes found in the step that
 /// reached it (those whose stepIndex is k).
 template <class Real>
