@@ -1,6 +1,8 @@
 #include "EngineWorker.hpp"
 #include "Error.hpp"
+#include "io/FileFormat.hpp"
 #include "io/PackingFile.hpp"
+#include "io/TrajectoryFile.hpp"
 #include "packing/Interaction.hpp"
 #include "protocols/Preset.hpp"
 #include <QMutexLocker>
@@ -164,7 +166,35 @@ void EngineWorker::startAsItIs(const Packing<long double>& p, const QString& tit
 }
 
 void EngineWorker::loadPacking(const QString& path) {
-    guarded("Open", [&] { startAsItIs(readPacking<long double>(path.toStdString()), path); });
+    guarded("Open", [&] {
+        const std::string file = path.toStdString();
+        if (fileFormatOf(file) == FileFormat::H5md && isTrajectoryFile(file))
+            resume(path);
+        else
+            startAsItIs(readPacking<long double>(file), path);
+    });
+}
+
+void EngineWorker::resume(const QString& path) {
+    SessionSettings s = settings_;
+    s.stopAt = std::numeric_limits<double>::quiet_NaN();
+    // The file is read and checked before the first frame comes: until then the session before
+    // it stays, with its history.
+    long frames = 0;
+    int changes = 0;
+    std::unique_ptr<Session> next = Session::resume(path.toStdString(), s, [&](const FramePtr& f) {
+        if (frames++ == 0) {
+            clearHistory();
+            emit sessionStarted(path);
+        }
+        changes += static_cast<int>(f->events.size());
+        record(f);
+    });
+    session_ = std::move(next);
+    settings_ = session_->settings();
+    publish(session_->current(), false);
+    emit settingsChanged(settings_);
+    emit trajectoryOpened(path, frames, changes);
 }
 
 void EngineWorker::loadPreset(const QString& name) {

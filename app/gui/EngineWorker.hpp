@@ -119,10 +119,14 @@ signals:
     /// A packing from a file or the generator started a session, at fixed phi as it is; the
     /// note says if it had to be minimized (empty if not).
     void packingOpened(const QString& source, const QString& note);
+    /// A trajectory (of `strain -o` or Save session) started a session: its states are the
+    /// timeline, its events those of the table, and a run goes on from the last state.
+    void trajectoryOpened(const QString& source, long frames, int changes);
 
 private:
     void start(const Packing<long double>& initial, const QString& title);
     void startAsItIs(const Packing<long double>& packing, const QString& title);
+    void resume(const QString& path);
     void apply(const SessionSettings& settings);
     void publish(const FramePtr& frame, bool appendToHistory);
     void record(const FramePtr& frame);
