@@ -5,8 +5,8 @@ target_link_libraries(jamscope_engine_thread PUBLIC jamscope_core Qt6::Core)
 
 # The desktop app. Its widgets (packing view, plots, tables) live in widgets/.
 if(TARGET jamscope_widgets)
-  add_library(jamscope_window STATIC ControlPanel.cpp DemoGuide.cpp HelpMenu.cpp Inspector.cpp
-    MainWindow.cpp NewPackingDialog.cpp)
+  add_library(jamscope_window STATIC ControlPanel.cpp DemoGuide.cpp ExportDialog.cpp ExportMenu.cpp
+    HelpMenu.cpp Inspector.cpp MainWindow.cpp MovieJob.cpp NewPackingDialog.cpp)
   target_include_directories(jamscope_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(jamscope_window PUBLIC JAMSCOPE_VERSION="${PROJECT_VERSION}")
   target_link_libraries(jamscope_window PUBLIC jamscope_engine_thread jamscope_widgets Qt6::Widgets)

@@ -1,6 +1,7 @@
 #include "MainWindow.hpp"
 #include "ControlPanel.hpp"
 #include "EventTable.hpp"
+#include "ExportMenu.hpp"
 #include "HelpMenu.hpp"
 #include "Inspector.hpp"
 #include "ModulusName.hpp"
@@ -143,6 +144,8 @@ void MainWindow::connectEngine() {
         Qt::QueuedConnection);
     connect(w, &EngineWorker::packingOpened, this, &MainWindow::onPackingOpened,
             Qt::QueuedConnection);
+    connect(w, &EngineWorker::trajectoryOpened, this, &MainWindow::onTrajectoryOpened,
+            Qt::QueuedConnection);
     connect(w, &EngineWorker::errorOccurred, this, &MainWindow::error, Qt::QueuedConnection);
     connect(
         w, &EngineWorker::message, this,
@@ -215,9 +218,11 @@ void MainWindow::buildMenus() {
     add(file, tr("&New packing..."), QKeySequence::New, [this] { newPacking(); });
     add(file, tr("&Open..."), QKeySequence::Open, [this] {
         QSettings s;
-        const QString path =
-            QFileDialog::getOpenFileName(this, tr("Open packing"), s.value("lastFolder").toString(),
-                                         tr("Packings (*.h5 *.h5md *.hdf5 *.xyz *.extxyz)"));
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Open a packing or a trajectory"), s.value("lastFolder").toString(),
+            tr("Packings and trajectories (*.h5 *.h5md *.hdf5 *.xyz *.extxyz *.data *.lmp *.dump "
+               "*.lammpstrj);;H5MD (*.h5 *.h5md *.hdf5);;Extended XYZ (*.xyz *.extxyz);;LAMMPS "
+               "(*.data *.lmp *.dump *.lammpstrj)"));
         if (!path.isEmpty())
             openFile(path);
     });
@@ -237,7 +242,9 @@ void MainWindow::buildMenus() {
         if (!path.isEmpty())
             engine_.saveSession(path);
     });
-    add(file, tr("&Export plots..."), QKeySequence(tr("Ctrl+E")), [this] { exportPlots(); });
+    exports_ = new ExportMenu(
+        file, view_, plots_, engine_.worker(),
+        [this](const QString& text) { error(text, ErrorKind::System); }, this);
     file->addSeparator();
     add(file, tr("&Quit"), QKeySequence::Quit, [this] { close(); });
 
@@ -370,6 +377,27 @@ void MainWindow::onPackingOpened(const QString& source, const QString& note) {
     guide_->setHtml(html);
 }
 
+void MainWindow::onTrajectoryOpened(const QString& source, long frames, int changes) {
+    const FramePtr last = engine_.worker()->frameAt(frames - 1);
+    if (!last)
+        return;
+    guide_->setHtml(
+        tr("<h3>%1</h3><p>A trajectory of %2 states of %3 disks, %4 %5 from %6 to "
+           "%7, with %8 contact changes.</p><p>Scrub the timeline or choose an event "
+           "to see any state; Step and Run go on from the last one.</p>")
+            .arg(QFileInfo(source).fileName().toHtmlEscaped())
+            .arg(frames)
+            .arg(last->size())
+            .arg(strainSymbol(last->strainName))
+            .arg(last->ensemble == Ensemble::FixedPressure
+                     ? tr("at fixed pressure p = %1").arg(last->targetPressure)
+                     : tr("at fixed φ"))
+            .arg(engine_.worker()->frameAt(0) ? engine_.worker()->frameAt(0)->strain : last->strain,
+                 0, 'g', 8)
+            .arg(last->strain, 0, 'g', 8)
+            .arg(changes));
+}
+
 void MainWindow::onSessionStarted(const QString& title) {
     inspector_->clearPick();
     plots_->clear();
@@ -496,22 +524,6 @@ void MainWindow::startGeneration(const GenerateRequest& request) {
     connect(progress_, &QProgressDialog::canceled, this, [this] { engine_.pause(); });
     progress_->show();
     engine_.generate(request);
-}
-
-void MainWindow::exportPlots() {
-    QSettings s;
-    const QString path =
-        QFileDialog::getSaveFileName(this, tr("Export plots"), s.value("lastFolder").toString(),
-                                     tr("PNG (*.png);;SVG (*.svg);;CSV (*.csv)"));
-    if (path.isEmpty())
-        return;
-    const bool ok = path.endsWith(".svg", Qt::CaseInsensitive) ? plots_->exportSvg(path)
-                    : path.endsWith(".csv", Qt::CaseInsensitive)
-                        ? plots_->exportCsv(path)
-                        : plots_->exportPng(path, {1600, 1200});
-    if (!ok)
-        error(tr("Could not export the plots to %1: %2").arg(path, plots_->errorString()),
-              ErrorKind::System);
 }
 
 void MainWindow::inspectContact(int k) {

@@ -19,6 +19,7 @@ namespace jamscope {
 
 class ControlPanel;
 class EventTable;
+class ExportMenu;
 class Inspector;
 class PackingView;
 class PlotPanel;
@@ -38,6 +39,8 @@ public:
     Timeline* timeline() const { return timeline_; }
     StatusPanel* status() const { return status_; }
     ControlPanel* controls() const { return controls_; }
+    /// File > Export: pictures, plots, movies.
+    ExportMenu* exports() const { return exports_; }
     /// The frame on display (the latest, or the one scrubbed to).
     FramePtr shownFrame() const { return shown_; }
     /// Errors are shown as dialogs, or (headless) collected here and printed.
@@ -77,6 +80,7 @@ private:
     void onSessionStarted(const QString& title);
     void onPresetLoaded(const QString& name);
     void onPackingOpened(const QString& source, const QString& note);
+    void onTrajectoryOpened(const QString& source, long frames, int changes);
     void display(const FramePtr& frame, const FramePtr& overlay = {});
     void showEventAt(long frameBefore, long frameAfter);
     void applySettings();
@@ -84,7 +88,6 @@ private:
     void updateReadout();
     void error(const QString& text, ErrorKind kind);
     void newPacking();
-    void exportPlots();
     void inspectContact(int index);
 
     static constexpr qint64 refreshMs = 16; ///< the least time between two updates (60 Hz)
@@ -98,6 +101,7 @@ private:
     StatusPanel* status_;
     ControlPanel* controls_;
     QTextBrowser* guide_;
+    ExportMenu* exports_ = nullptr;
     Inspector* inspector_;
     QLabel* readout_ = nullptr;
     QComboBox* speed_ = nullptr;
