@@ -27,3 +27,8 @@ target_compile_definitions(test_render_cli PRIVATE
   JAMSCOPE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
   JAMSCOPE_BASELINES="${PROJECT_SOURCE_DIR}/tests/baselines")
 add_dependencies(test_render_cli jamscope-cli)
+if(TARGET jamscope_window)
+  jamscope_add_test(test_app_export test_app_export.cpp ../common/ImageDifference.hpp)
+  target_link_libraries(test_app_export PRIVATE jamscope_window)
+  add_dependencies(test_app_export jamscope-cli)
+endif()
