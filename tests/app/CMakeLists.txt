@@ -20,3 +20,15 @@ if(TARGET jamscope)
   target_link_libraries(test_headless PRIVATE Qt6::Gui)
   add_dependencies(test_headless jamscope)
 endif()
+jamscope_add_test(test_render_cli test_render_cli.cpp CliFaults.hpp ../common/ImageDifference.hpp)
+# forkpty (CliFaults.hpp) is in libutil before glibc 2.34.
+target_link_libraries(test_render_cli PRIVATE jamscope_exit_codes util Qt6::Gui)
+target_compile_definitions(test_render_cli PRIVATE
+  JAMSCOPE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
+  JAMSCOPE_BASELINES="${PROJECT_SOURCE_DIR}/tests/baselines")
+add_dependencies(test_render_cli jamscope-cli)
+if(TARGET jamscope_window)
+  jamscope_add_test(test_app_export test_app_export.cpp ../common/ImageDifference.hpp)
+  target_link_libraries(test_app_export PRIVATE jamscope_window)
+  add_dependencies(test_app_export jamscope-cli)
+endif()
