@@ -19,6 +19,7 @@ namespace jamscope {
 
 class ControlPanel;
 class EventTable;
+class ExportMenu;
 class Inspector;
 class LandscapeController;
 class PackingView;
@@ -39,6 +40,8 @@ public:
     Timeline* timeline() const { return timeline_; }
     StatusPanel* status() const { return status_; }
     ControlPanel* controls() const { return controls_; }
+    /// File > Export: pictures, plots, movies.
+    ExportMenu* exports() const { return exports_; }
     LandscapeController* landscape() const { return landscape_; }
     /// The frame on display (the latest, or the one scrubbed to).
     FramePtr shownFrame() const { return shown_; }
@@ -81,6 +84,7 @@ private:
     void onSessionStarted(const QString& title);
     void onPresetLoaded(const QString& name);
     void onPackingOpened(const QString& source, const QString& note);
+    void onTrajectoryOpened(const QString& source, long frames, int changes);
     void display(const FramePtr& frame, const FramePtr& overlay = {});
     void showEventAt(long frameBefore, long frameAfter);
     void applySettings();
@@ -88,7 +92,6 @@ private:
     void updateReadout();
     void error(const QString& text, ErrorKind kind);
     void newPacking();
-    void exportPlots();
     void inspectContact(int index);
 
     static constexpr qint64 refreshMs = 16; ///< the least time between two updates (60 Hz)
@@ -102,6 +105,7 @@ private:
     StatusPanel* status_;
     ControlPanel* controls_;
     QTextBrowser* guide_;
+    ExportMenu* exports_ = nullptr;
     Inspector* inspector_;
     LandscapeController* landscape_ = nullptr;
     QLabel* readout_ = nullptr;

@@ -9,42 +9,18 @@
 // The rendered image is always written next to the test binary (NAME.actual.png) for inspection;
 // with JAMSCOPE_UPDATE_BASELINES=1 it is also copied over the reference (the check still fails on
 // that run if the reference was missing or differed). A missing reference fails.
+#include "../common/ImageDifference.hpp"
 #include <QDir>
 #include <QFile>
 #include <QImage>
 #include <QString>
-#include <algorithm>
-#include <cstdlib>
 
 namespace imageBaseline {
-
-struct Difference {
-    double meanAbs = 0;   ///< mean |a - b| over pixels and channels, as a fraction of 255
-    double badPixels = 0; ///< fraction of pixels with some channel off by more than 64
-};
 
 struct Tolerance {
     double meanAbs = 0.01;
     double badPixels = 0.015;
 };
-
-inline Difference compare(const QImage& a, const QImage& b) {
-    Difference d;
-    double sum = 0;
-    long bad = 0;
-    for (int y = 0; y < a.height(); ++y)
-        for (int x = 0; x < a.width(); ++x) {
-            const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
-            const int dr = std::abs(qRed(p) - qRed(q)), dg = std::abs(qGreen(p) - qGreen(q)),
-                      db = std::abs(qBlue(p) - qBlue(q));
-            sum += dr + dg + db;
-            bad += std::max({dr, dg, db}) > 64 ? 1 : 0;
-        }
-    const double pixels = double(a.width()) * a.height();
-    d.meanAbs = sum / (3 * 255.0 * pixels);
-    d.badPixels = bad / pixels;
-    return d;
-}
 
 /// Empty if the image matches tests/baselines/NAME.png (JAMSCOPE_BASELINES), else why not.
 inline QString mismatch(const QImage& image, const QString& name, Tolerance tolerance = {}) {
@@ -68,7 +44,7 @@ inline QString mismatch(const QImage& image, const QString& name, Tolerance tole
             .arg(expected.height())
             .arg(img.width())
             .arg(img.height());
-    const Difference d = compare(img, expected);
+    const ImageDifference d = compareImages(img, expected);
     if (d.meanAbs < tolerance.meanAbs && d.badPixels < tolerance.badPixels)
         return {};
     return QString("differs from %1: mean %2, bad pixels %3 (rendered: %4)")

@@ -413,7 +413,7 @@ private slots:
             QCOMPARE(img.size(), s);
             QVERIFY(countColor(img, PackingView::uniformDiskColor()) >
                     0.1 * s.width() * s.height());
-            const imageBaseline::Difference d = imageBaseline::compare(img, expected);
+            const ImageDifference d = compareImages(img, expected);
             QVERIFY2(d.meanAbs < 0.002, qPrintable(QString("mean difference %1").arg(d.meanAbs)));
             // The widget still paints afterwards.
             const long painted = view->paintCount();
