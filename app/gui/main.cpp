@@ -211,14 +211,17 @@ int main(int argc, char** argv) {
     MainWindow window;
     window.setHeadless(o.headless.has_value());
     const QSize least = window.minimumSizeHint().expandedTo(window.minimumSize());
-    if (o.headless && (o.size.width() < least.width() || o.size.height() < least.height())) {
+    // --size is the window's for a screenshot; a landscape picture alone is drawn at --size
+    // whatever the window's size.
+    const bool windowShot = o.headless && !o.headless->screenshot.isEmpty();
+    if (windowShot && (o.size.width() < least.width() || o.size.height() < least.height())) {
         // A smaller window would be a scaled, distorted picture of a larger one.
         std::cerr << "jamscope: --size " << o.size.width() << "x" << o.size.height()
                   << " is smaller than the window's least size " << least.width() << "x"
                   << least.height() << '\n';
         return BadUsage;
     }
-    window.resize(o.size);
+    window.resize(windowShot || !o.headless ? o.size : o.size.expandedTo(least));
     window.show();
     if (!o.demo.isEmpty())
         window.startDemo(o.demo == "point" ? pointChangeDemo() : jumpChangeDemo());
