@@ -8,6 +8,7 @@
 // coarser than the preset's: gamma 0:0.06:2e-3, phi 0.80:0.83:1e-3, the chain at phi = 0.79
 // (about a second), with isostatic and hyperstatic families, unjammed cells, point and jump
 // boundaries and merges.
+#include "../common/PixelColors.hpp"
 #include "../core/LandscapeFixtures.hpp"
 #include "ImageBaseline.hpp"
 #include "LandscapeExport.hpp"
@@ -88,20 +89,6 @@ QRgb pixelAt(const QImage& img, const LandscapePicture& p, QPointF strainPhi) {
 
 QPointF centre(const LandscapeMap& m, std::pair<int, int> cell) {
     return {m.strainValue(cell.first), m.phiValue(cell.second)};
-}
-
-bool near(QRgb p, QColor c, int tolerance = 2) {
-    return std::abs(qRed(p) - c.red()) <= tolerance &&
-           std::abs(qGreen(p) - c.green()) <= tolerance &&
-           std::abs(qBlue(p) - c.blue()) <= tolerance;
-}
-
-int countColor(const QImage& img, QColor c, int tolerance = 2) {
-    int n = 0;
-    for (int y = 0; y < img.height(); ++y)
-        for (int x = 0; x < img.width(); ++x)
-            n += near(img.pixel(x, y), c, tolerance);
-    return n;
 }
 
 /// The picture of the shear map without contours and lines: every cell centre shows its region.
@@ -247,13 +234,13 @@ private slots:
         const LandscapeMap& m = *shearMap();
         const auto cells = interiorCells(m);
         QVERIFY(cells.count(kUnjammed));
-        QVERIFY(near(pixelAt(img, p, centre(m, cells.at(kUnjammed))), Qt::white, 0));
+        QVERIFY(isColor(pixelAt(img, p, centre(m, cells.at(kUnjammed))), Qt::white, 0));
         int checked = 0;
         for (const auto& [c, cell] : cells) {
             if (c < 0)
                 continue;
             const QColor shown(pixelAt(img, p, centre(m, cell)));
-            QVERIFY(near(shown.rgb(), p.familyColor(c), 0));
+            QVERIFY(isColor(shown.rgb(), p.familyColor(c), 0));
             const double hue = shown.hslHueF() * 360;
             if (m.analysis.families[c].excess() == 0)
                 QVERIFY2(hue >= 330 || hue <= 35, qPrintable(QString::number(hue)));
@@ -294,7 +281,7 @@ private slots:
         const QImage img = renderLandscape(p, {800, 560});
         for (const auto& [c, cell] : interiorCells(m))
             if (c >= 0)
-                QVERIFY(near(pixelAt(img, p, centre(m, cell)), p.familyColor(c), 0));
+                QVERIFY(isColor(pixelAt(img, p, centre(m, cell)), p.familyColor(c), 0));
     }
 
     // Contours are level lines of Sigma at multiples of the spacing, only where Sigma is
@@ -459,7 +446,7 @@ private slots:
             const QPointF at = view->cellPosition(cell.first, cell.second);
             if (!plot.adjusted(2, 2, -2, -2).contains(at))
                 continue;
-            QVERIFY(near(img.pixel(at.toPoint()), view->picture().familyColor(c), 0));
+            QVERIFY(isColor(img.pixel(at.toPoint()), view->picture().familyColor(c), 0));
             ++checked;
         }
         QVERIFY(checked >= 2);
@@ -501,14 +488,14 @@ private slots:
         p.setHighlight(f);
         QCOMPARE(p.highlight(), f);
         const QImage lit = renderLandscape(p, {800, 560});
-        QVERIFY(near(pixelAt(lit, p, centre(m, cells.at(f))), p.familyColor(f), 0));
+        QVERIFY(isColor(pixelAt(lit, p, centre(m, cells.at(f))), p.familyColor(f), 0));
         // Dimmed: 150/255 of white over the colour.
         const QColor c = p.familyColor(g);
         const double a = 150 / 255.0;
         const QColor dim(int(std::lround(c.red() * (1 - a) + 255 * a)),
                          int(std::lround(c.green() * (1 - a) + 255 * a)),
                          int(std::lround(c.blue() * (1 - a) + 255 * a)));
-        QVERIFY(near(pixelAt(lit, p, centre(m, cells.at(g))), dim, 2));
+        QVERIFY(isColor(pixelAt(lit, p, centre(m, cells.at(g))), dim, 2));
         const int outline = countColor(lit, LandscapePicture::highlightColor(), 10);
         // The outline runs around the family: at least its extent's perimeter in pixels.
         const Family& fam = m.analysis.families[f];

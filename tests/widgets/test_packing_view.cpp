@@ -7,6 +7,7 @@
 // The rendered image is always written next to the test binary (<name>.actual.png) for inspection;
 // with JAMSCOPE_UPDATE_BASELINES=1 it is also copied over the reference (the test still fails on
 // that run if the reference was missing or differed).
+#include "../common/PixelColors.hpp"
 #include "ImageBaseline.hpp"
 #include "PackingGeometry.hpp"
 #include "PackingView.hpp"
@@ -57,22 +58,6 @@ FramePtr disorderedFrame() {
             makeFrame(proto, proto.state(), proto.record(), 0, true));
     }();
     return f;
-}
-
-bool isColor(QRgb p, QColor c, int tolerance = 2) {
-    return std::abs(qRed(p) - c.red()) <= tolerance &&
-           std::abs(qGreen(p) - c.green()) <= tolerance &&
-           std::abs(qBlue(p) - c.blue()) <= tolerance;
-}
-
-int countColor(const QImage& img, QColor c, int tolerance = 2) {
-    int n = 0;
-    for (int y = 0; y < img.height(); ++y) {
-        const QRgb* line = reinterpret_cast<const QRgb*>(img.constScanLine(y));
-        for (int x = 0; x < img.width(); ++x)
-            n += isColor(line[x], c, tolerance);
-    }
-    return n;
 }
 
 /// Area in pixels of the cell parallelogram, from the view's own world -> pixel map.
