@@ -80,7 +80,8 @@ bool LandscapeJob::launch(const QString& what, const QString& phaseText, Work wo
 void LandscapeJob::computeAll(LandscapeDocument& d, int threads, std::atomic<bool>& cancel) {
     try {
         d.compute(
-            threads, &cancel, [this](const LandscapeSnapshot& s) { publish(s); }, snapshotInterval);
+            threads, &cancel, [this](const LandscapeSnapshot& s) { publish(s); },
+            snapshotInterval_.load());
     } catch (...) {
         publish(d.snapshot()); // what was finished stays
         throw;

@@ -46,8 +46,9 @@ public:
     /// The contour spacing the snapshots' scenes are built with (0: the default; thread-safe).
     void setContourSpacing(double spacing) { spacing_.store(spacing); }
 
-    /// Seconds between two snapshots while computing.
-    static constexpr double snapshotInterval = 0.25;
+    /// Seconds between two snapshots while computing (default 0.25; 0: after every column or
+    /// seam, as a test needs to act at a known point of the computation; thread-safe).
+    void setSnapshotInterval(double seconds) { snapshotInterval_.store(seconds); }
 
 signals:
     void snapshotReady();
@@ -74,6 +75,7 @@ private:
     QFuture<void> running_;
     std::atomic<bool> cancel_{false};
     std::atomic<double> spacing_{0};
+    std::atomic<double> snapshotInterval_{0.25};
     bool busy_ = false;
     bool complete_ = false;
     std::shared_ptr<LandscapeDocument> document_; ///< touched by the GUI only while not busy

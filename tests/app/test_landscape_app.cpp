@@ -23,6 +23,7 @@
 #include <QPushButton>
 #include <QTableWidget>
 #include <QtTest>
+#include <atomic>
 #include <memory>
 #include <mutex>
 
@@ -244,25 +245,28 @@ private slots:
         r.spec = fx::spec();
         r.spec.strainAxis = parseAxis("0.004:0.05:1e-3", "strain");
         r.threads = 1;
-        int snapshots = 0, filling = 0;
-        QObject::connect(c->job(), &LandscapeJob::snapshotReady, [&] { ++snapshots; });
+        // Cancel from the job's thread at the first snapshot after the prepared one (0 columns):
+        // with interval 0 a snapshot follows every column, so the cancel comes right after a
+        // column as soon as the GUI has taken the prepared snapshot, which it does while it
+        // waits here, long before one thread has done 47 columns.
+        c->job()->setSnapshotInterval(0);
+        std::atomic<int> snapshots{0};
+        QObject::connect(
+            c->job(), &LandscapeJob::snapshotReady, c->job(),
+            [&] {
+                if (snapshots++ == 1)
+                    c->job()->cancel();
+            },
+            Qt::DirectConnection);
         c->computeAround(r);
         QVERIFY(QTest::qWaitFor([&] { return c->job()->busy(); }, 30000));
-        // Cancel once some columns are drawn.
-        QVERIFY(QTest::qWaitFor(
-            [&] {
-                const LandscapeMapPtr m = c->view()->map();
-                filling = m ? m->finishedColumns : 0;
-                return filling >= 2;
-            },
-            120000));
-        c->cancel();
-        QVERIFY(QTest::qWaitFor([&] { return !c->job()->busy(); }, 60000));
+        QVERIFY(QTest::qWaitFor([&] { return !c->job()->busy(); }, 120000));
         QVERIFY2(w->errors().isEmpty(), qPrintable(w->errors().join("; ")));
         QVERIFY(snapshots >= 2);
         QVERIFY(!c->job()->complete());
+        QVERIFY(QTest::qWaitFor([&] { return c->view()->map() != nullptr; }, 30000));
         const int kept = c->view()->map()->finishedColumns;
-        QVERIFY(kept >= filling && kept < r.spec.strainAxis.count);
+        QVERIFY2(kept >= 1 && kept < r.spec.strainAxis.count, qPrintable(QString::number(kept)));
         QVERIFY(c->statusText().contains("Resume"));
         // Saved, the file has the finished columns.
         const QString saved = dir.filePath("partial.h5");
