@@ -21,10 +21,16 @@ const char* help = R"(Usage:
                         [--precision double|long] -o FILE [--json]
 
 Disordered packings follow the paper: random positions at phi0 = 0.1 in a square box, quasistatic
-compression in steps of 1e-3 with minimization, to the target packing fraction or pressure (then
-refined so that p is within 1e-3 relative of the target). The final state is minimized to
-sum_i |f_i| < T (default 1e-14). The hexagonal crystal has nx x ny disks (ny even), aspect
-Ly/Lx = (ny/nx) sqrt(3)/2, eta = 0 and delta_i drawn from the seed so that eta can grow.
+compression in steps of 1e-3 with minimization, to the target packing fraction or pressure (the
+last step refined, then the enthalpy U + p A relaxed at the target with the box free). The final
+state is minimized to sum_i |f_i| < T (default 1e-14) and its pressure checked: exit 3 if p is not
+within 1e-3 relative of the target (output written). For alpha < 2 the packing is compressed with
+alpha = 2 and its exponent then lowered step by step; there the stiffness of weak contacts raises
+the rounding floor of sum_i |f_i| (about 1e-13 at alpha = 1.5, N = 64), which is then the default
+tolerance (exit 0 at the floor; an explicit --tol is enforced), and pressures whose overlaps
+p^(1/(alpha-1)) the precision cannot resolve are refused. The hexagonal crystal has
+nx x ny disks (ny even), aspect Ly/Lx = (ny/nx) sqrt(3)/2, eta = 0 and delta_i drawn from the seed
+so that eta can grow.
 
 Defaults: --n 64 --eta 0.2 --alpha 2 --seed 1 --pressure 1e-4 --tol 1e-14 --precision long
 (long double is needed for 1e-14 beyond N ~ 16; DESIGN.md section 2).
@@ -38,6 +44,10 @@ int generate(Arguments& a, const std::string& out, bool json) {
     Packing<Real> p;
     MinimizationReport report;
     double pressure = 0;
+    std::optional<double> targetPressure;
+    bool targetReached = true;
+    // For alpha < 2 without --tol, the rounding floor is the tolerance (see the help).
+    bool floorAccepted = false;
     int compressionSteps = 0;
     const double alpha = a.real("alpha", Range::openBelow(1, 100)).value_or(2.0);
     const auto seed = static_cast<std::uint64_t>(a.integer("seed", 0, 1L << 62).value_or(1));
@@ -71,7 +81,9 @@ int generate(Arguments& a, const std::string& out, bool json) {
             s.pressure = *pr;
         if (!s.phi && !s.pressure)
             s.pressure = 1e-4; // the built-in default: just above jamming, as in the paper
-        s.minimizer.tolerance = a.real("tol", Range::openBelow(0, 1)).value_or(1e-14);
+        const auto tol = a.real("tol", Range::openBelow(0, 1));
+        s.minimizer.tolerance = tol.value_or(1e-14);
+        floorAccepted = !tol && alpha < 2;
         s.minimizer.cancel = Interrupt::flag();
         a.finish();
         s.validate();
@@ -87,6 +99,8 @@ int generate(Arguments& a, const std::string& out, bool json) {
         report = r.report;
         pressure = r.pressure;
         compressionSteps = r.compressionSteps;
+        targetPressure = s.pressure;
+        targetReached = r.targetReached;
         if (report.status == MinimizationStatus::Cancelled)
             throw jamscope::Cancelled("generate: interrupted");
     }
@@ -97,6 +111,7 @@ int generate(Arguments& a, const std::string& out, bool json) {
         .number("N", p.size())
         .number("phi", p.packingFraction())
         .number("pressure", pressure)
+        .boolean("target_reached", targetReached)
         .text("precision", toString(precisionOf<Real>()))
         .text("status", toString(report.status))
         .number("force_balance", report.forceBalance)
@@ -111,11 +126,24 @@ int generate(Arguments& a, const std::string& out, bool json) {
                   << ", phi = " << static_cast<double>(p.packingFraction()) << ", status "
                   << toString(report.status) << ", sum|f| = " << report.forceBalance << '\n';
     }
+    if (!targetReached) {
+        std::cerr << "generate: the final state has p = " << pressure << ", not within 1e-3 of the "
+                  << "target " << *targetPressure << " (output written)\n";
+        return NotConverged;
+    }
+    if (floorAccepted && report.status == MinimizationStatus::PrecisionFloor) {
+        std::cerr << "generate: note: sum|f| = " << report.forceBalance
+                  << " is the rounding floor at alpha < 2 (about " << report.floorEstimate
+                  << "); give --tol to require a value\n";
+        return Ok;
+    }
     if (!report.converged()) {
         std::cerr << "generate: warning: the final minimization stopped with status '"
                   << toString(report.status) << "' at sum|f| = " << report.forceBalance
-                  << " (rounding floor about " << report.floorEstimate
-                  << "); --precision long reaches lower\n";
+                  << " (rounding floor about " << report.floorEstimate << ")"
+                  << (precisionOf<Real>() == Precision::Double ? "; --precision long reaches lower"
+                                                               : "")
+                  << '\n';
         return NotConverged;
     }
     return Ok;

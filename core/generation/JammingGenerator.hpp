@@ -6,7 +6,14 @@
 // within the relative tolerance of p_t. Seeded and reproducible.
 //
 // The compression runs in double; the final state is converted to the requested type and polished
-// there to the final tolerance (the extended type only matters for the last digits).
+// there to the final tolerance (the extended type only matters for the last digits). For a
+// pressure target, intermediate states are relaxed until the residual force per disk is below
+// 1e-4 p_t (near jamming the overlaps, and so the contact forces, are of order p_t: a looser
+// relaxation lets an unjammed state that is still relaxing pass for one jammed at p_t). If the
+// final polish moves p off the target (it relaxes what the intermediate tolerance left, and the
+// bracket may close on a rearrangement that jumps over p_t), the enthalpy H = U + p_t A is
+// minimized with the box free, which ends at p = p_t. The pressure is checked after the final
+// minimization: targetReached says whether it is within the tolerance and the packing jammed.
 #include "minimization/Minimization.hpp"
 #include "packing/Packing.hpp"
 #include <functional>
@@ -41,7 +48,9 @@ struct JammingResult {
     MinimizationReport report; ///< of the final polish
     int compressionSteps = 0;
     int refinementSteps = 0;
-    double pressure = 0;
+    double pressure = 0;        ///< p of the final state (virial, every contact)
+    bool targetReached = false; ///< phi target: always; pressure target: |p - p_t| within the
+                                ///< relative tolerance and the packing jammed (not all rattlers)
 };
 
 template <class Real>

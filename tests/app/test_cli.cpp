@@ -144,6 +144,31 @@ private slots:
         QVERIFY(QFile::exists(out));
     }
 
+    // Issue 11: `generate --n 64 --seed 1 --pressure 1e-7` wrote p = 0 with 64 rattlers and exit
+    // 0; the final state now meets the target to 1e-3 relative, jammed.
+    void pressureTargetIsMet() {
+        const QString out = path("low.h5");
+        const Run r = cli(
+            {"generate", "--n", "64", "--seed", "1", "--pressure", "1e-7", "-o", out, "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(json(r).value("target_reached").toBool());
+        const QJsonObject m = json(cli({"measure", out, "--json"}));
+        QVERIFY(std::abs(m.value("pressure").toDouble() / 1e-7 - 1) <= 1e-3);
+        QVERIFY(m.value("rattlers").toInt() < 64);
+    }
+
+    // alpha = 1.5 used to hang. Without --tol the rounding floor that weak contacts set is
+    // accepted (exit 0, status precision-floor); an explicit --tol below it is exit 3.
+    void softExponentGenerates() {
+        const QStringList args{"generate", "--n", "16",         "--alpha", "1.5",
+                               "--seed",   "1",   "--pressure", "1e-4"};
+        const Run r = cli(args + QStringList{"-o", path("a15.h5"), "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QCOMPARE(json(r).value("status").toString(), QString("precision-floor"));
+        QVERIFY(json(r).value("force_balance").toDouble() < 1e-12);
+        QCOMPARE(cli(args + QStringList{"--tol", "1e-14", "-o", path("a15t.h5")}).code, 3);
+    }
+
     void badInputs_data() {
         QTest::addColumn<QStringList>("args");
         QTest::addColumn<int>("code");
@@ -278,13 +303,6 @@ private slots:
         QTest::newRow("one prefix")
             << QStringList{"--phi", "0.9", "--pressure", "1e-4"}
             << "jamscope-cli generate: give exactly one of --phi and --pressure; nothing written";
-        // A pressure that seed 4 misses at N = 8 in double: target and closest value with their
-        // digits (std::to_string printed both as 0.000000).
-        QTest::newRow("closest") << QStringList{"--n",        "8",    "--seed",      "4",
-                                                "--pressure", "1e-7", "--precision", "double"}
-                                 << "jamscope-cli generate: could not reach pressure 1e-07 within "
-                                    "the relative tolerance "
-                                    "(closest 9.84873e-08)";
     }
     void messagesStateTheRange() {
         QFETCH(QStringList, args);

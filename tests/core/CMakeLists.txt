@@ -35,3 +35,5 @@ jamscope_add_test(test_landscape_file test_landscape_file.cpp LandscapeFixtures.
 target_include_directories(test_landscape_file PRIVATE ${HDF5_INCLUDE_DIRS})
 jamscope_add_test(test_landscape_cli test_landscape_cli.cpp LandscapeFixtures.hpp)
 add_dependencies(test_landscape_cli jamscope-cli)
+jamscope_add_test(test_generation test_generation.cpp)
+set_target_properties(test_generation PROPERTIES AUTOMOC ON)

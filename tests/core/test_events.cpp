@@ -64,17 +64,28 @@ private slots:
     }
 
     // The jump in G at a point change does not shrink with the bracket (alpha = 2), but it does
-    // for alpha = 5/2, where G ~ sqrt(q - q*) on one side: a 100x narrower bracket divides it by
-    // about 10.
+    // for alpha = 5/2, where the changing contact's stiffness 1.5 x^(1/2) grows from zero with its
+    // overlap x ~ |q - q*|: dG ~ sqrt(d), d the distance from q* to the bracket end on the side
+    // where the contact exists. (Where q* falls inside each bracket is arbitrary, so the ratio of
+    // two brackets' dG is the square root of their d ratio, not of their width ratio.)
     void modulusContinuityDependsOnAlpha() {
         const ContactChange lin9 = *first(shearAtPhi(2, 0.013, 1e-9), ChangeType::Point);
         const ContactChange lin11 = *first(shearAtPhi(2, 0.013, 1e-11), ChangeType::Point);
         QVERIFY(std::abs(lin11.dModulus / lin9.dModulus - 1) < 0.05);
         const ContactChange hz9 = *first(shearAtPhi(2.5, 0.006, 1e-9), ChangeType::Point);
         const ContactChange hz11 = *first(shearAtPhi(2.5, 0.006, 1e-11), ChangeType::Point);
+        const ContactChange hz14 = *first(shearAtPhi(2.5, 0.006, 1e-14), ChangeType::Point);
         QVERIFY(std::abs(hz9.strain - hz11.strain) < 1e-9);
+        QCOMPARE(hz9.removed.size() + hz9.added.size(), std::size_t(1));
+        const double qStar = hz14.strain; // known to 5e-15, far below d at 1e-11
+        const bool removed = !hz9.removed.empty();
+        auto reach = [&](const ContactChange& e) {
+            return removed ? qStar - e.bracketLow : e.bracketHigh - qStar;
+        };
         const double ratio = std::abs(hz11.dModulus / hz9.dModulus);
-        QVERIFY2(ratio > 0.05 && ratio < 0.2, qPrintable(QString::number(ratio)));
+        const double expected = std::sqrt(reach(hz11) / reach(hz9));
+        QVERIFY2(expected < 0.5 && std::abs(ratio / expected - 1) < 0.1,
+                 qPrintable(QString("%1 %2").arg(ratio).arg(expected)));
         // Hertzian: dG/dq jumps. The slope just after the change differs from the slope just
         // before by far more than the slope changes over the same distance elsewhere.
         const double q = hz11.strain, d = 1e-4;
