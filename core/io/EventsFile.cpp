@@ -35,6 +35,8 @@ std::string eventsJson(const std::vector<ContactChange>& events) {
             .number("dU", e.dEnergy)
             .number("dG", e.dModulus)
             .number("displacement_excess", e.displacementExcess)
+            .number("overlap_excess", e.overlapExcess)
+            .number("overlap_scale", e.overlapScale)
             .number("step", e.stepIndex);
         out += (k ? ",\n" : "\n") + o.str(false);
     }

@@ -16,10 +16,54 @@ void networkDifference(const std::vector<PairImage>& a, const std::vector<PairIm
     std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(removed));
 }
 
+namespace {
+
+/// The disks whose positions are defined by force balance on both sides: non-rattlers in a and in
+/// b. A rattler sits anywhere in its cage (the minimizer leaves it where it stopped), so the
+/// motion of a disk that is a rattler on one side, captured or released at the change, says
+/// nothing about the continuity of the packing. Only where no disk carries load on both sides (a
+/// change to or from an unjammed state) are the disks loaded on either side used: the jammed
+/// side's disks then show whether the packing unjammed continuously or by a rearrangement.
+std::vector<int> backboneOfBoth(const std::vector<char>& ra, const std::vector<char>& rb) {
+    std::vector<int> both, either;
+    for (std::size_t i = 0; i < ra.size(); ++i) {
+        if (!ra[i] && !rb[i])
+            both.push_back(static_cast<int>(i));
+        if (!ra[i] || !rb[i])
+            either.push_back(static_cast<int>(i));
+    }
+    return both.empty() ? either : both;
+}
+
+/// The mean overlap sigma_ij - r_ij of the backbone contacts of a and of b, in units of <sigma>.
 template <class Real>
-double displacementExcess(const QuasistaticProtocol<Real>& protocol, const Packing<Real>& a,
-                          const StateRecord<Real>& ra, const Packing<Real>& b,
-                          const StateRecord<Real>& rb) {
+double meanOverlap(const Packing<Real>& a, const StateRecord<Real>& ra, const Packing<Real>& b,
+                   const StateRecord<Real>& rb) {
+    Real sum = 0;
+    std::size_t count = 0;
+    auto add = [&](const Packing<Real>& p, const StateRecord<Real>& r) {
+        for (const auto& c : contactsAmong(p, r.contactSet)) {
+            sum += c.sigma - c.r;
+            ++count;
+        }
+    };
+    add(a, ra);
+    add(b, rb);
+    return count ? static_cast<double>(sum / (Real(count) * a.meanDiameter)) : 0.0;
+}
+
+/// The kink fit of b from a (see ContactChange.hpp): the residual u - w (t v_a + (1 - t) v_b) of
+/// each disk in `used` (zero for the others), global translation removed.
+template <class Real>
+struct KinkFit {
+    std::vector<int> used;
+    Vector<Real> residual;
+};
+
+template <class Real>
+KinkFit<Real> kinkFit(const QuasistaticProtocol<Real>& protocol, const Packing<Real>& a,
+                      const StateRecord<Real>& ra, const Packing<Real>& b,
+                      const StateRecord<Real>& rb) {
     const double w = rb.strain - ra.strain;
     // The affine image of a at b's strain and box, so u is b's non-affine displacement.
     Packing<Real> carried = a;
@@ -27,23 +71,16 @@ double displacementExcess(const QuasistaticProtocol<Real>& protocol, const Packi
     if (protocol.spec().ensemble == Ensemble::FixedPressure)
         applyAffineStrain(carried, Strain::Compression, b.box.area() - carried.box.area());
     const int n = a.size();
-    std::vector<int> used;
-    // Disks that carry load on either side. A disk that is a rattler on one side has no force
-    // there and stays where it was (its motion field is zero), so it is predicted too; and a
-    // change to an unjammed state (no backbone left) is judged by how the jammed side's disks
-    // moved.
-    for (int i = 0; i < n; ++i)
-        if (!ra.rattler[i] || !rb.rattler[i])
-            used.push_back(i);
-    if (used.empty())
-        return 0;
+    KinkFit<Real> fit{backboneOfBoth(ra.rattler, rb.rattler), Vector<Real>::Zero(2 * n)};
+    if (fit.used.empty())
+        return fit;
     auto centred = [&](const Vector<Real>& x) {
         Vec2<Real> mean = Vec2<Real>::Zero();
-        for (int i : used)
+        for (int i : fit.used)
             mean += x.template segment<2>(2 * i);
-        mean /= Real(used.size());
+        mean /= Real(fit.used.size());
         Vector<Real> y = Vector<Real>::Zero(2 * n);
-        for (int i : used)
+        for (int i : fit.used)
             y.template segment<2>(2 * i) = x.template segment<2>(2 * i) - mean;
         return y;
     };
@@ -60,11 +97,49 @@ double displacementExcess(const QuasistaticProtocol<Real>& protocol, const Packi
     const Real dd = diff.squaredNorm();
     Real t = dd > 0 ? (u - vb).dot(diff) / dd : Real(0.5);
     t = std::min(Real(1), std::max(Real(0), t));
-    const Vector<Real> residual = u - vb - t * diff;
+    fit.residual = u - vb - t * diff;
+    return fit;
+}
+
+/// The largest change of a backbone contact's overlap max(sigma_ij - r_ij, 0) between b and b's
+/// kink prediction (b moved back by the residual), over the backbone contacts of a and of b, in
+/// units of <sigma>. A disk that moves without load (a rattler, or a disk whose contacts carry
+/// no force) changes no overlap; a rearrangement redistributes the contact forces by a finite
+/// amount, and so the overlaps by a fraction of their typical value.
+template <class Real>
+double overlapExcess(const Packing<Real>& b, const StateRecord<Real>& ra,
+                     const StateRecord<Real>& rb, const KinkFit<Real>& fit) {
+    Packing<Real> predicted = b;
+    predicted.positions -= fit.residual;
+    std::vector<PairImage> pairs = ra.contactSet;
+    pairs.insert(pairs.end(), rb.contactSet.begin(), rb.contactSet.end());
     Real worst = 0;
-    for (int i : used)
-        worst = std::max(worst, residual.template segment<2>(2 * i).norm());
-    return static_cast<double>(worst / a.meanDiameter);
+    for (const PairImage& q : pairs) {
+        const Real sigma = b.pairDiameter(q.i, q.j);
+        auto overlap = [&](const Packing<Real>& p) {
+            return std::max(Real(0), sigma - separation(p, q).norm());
+        };
+        worst = std::max(worst, std::abs(overlap(b) - overlap(predicted)));
+    }
+    return static_cast<double>(worst / b.meanDiameter);
+}
+
+/// The largest per-disk residual of the fit, in units of <sigma>.
+template <class Real>
+double largestResidual(const KinkFit<Real>& fit, Real meanDiameter) {
+    Real worst = 0;
+    for (int i : fit.used)
+        worst = std::max(worst, fit.residual.template segment<2>(2 * i).norm());
+    return static_cast<double>(worst / meanDiameter);
+}
+
+} // namespace
+
+template <class Real>
+double displacementExcess(const QuasistaticProtocol<Real>& protocol, const Packing<Real>& a,
+                          const StateRecord<Real>& ra, const Packing<Real>& b,
+                          const StateRecord<Real>& rb) {
+    return largestResidual(kinkFit(protocol, a, ra, b, rb), a.meanDiameter);
 }
 
 template <class Real>
@@ -78,8 +153,11 @@ ContactChange describeChange(const QuasistaticProtocol<Real>& protocol, const Pa
     networkDifference(ra.contactSet, rb.contactSet, c.added, c.removed);
     c.dEnergy = static_cast<double>(rb.energy - ra.energy);
     c.dModulus = static_cast<double>(rb.modulus - ra.modulus);
-    c.displacementExcess = displacementExcess(protocol, a, ra, b, rb);
-    c.type = c.displacementExcess > jumpThreshold ? ChangeType::Jump : ChangeType::Point;
+    const KinkFit<Real> fit = kinkFit(protocol, a, ra, b, rb);
+    c.displacementExcess = largestResidual(fit, a.meanDiameter);
+    c.overlapExcess = overlapExcess(b, ra, rb, fit);
+    c.overlapScale = meanOverlap(a, ra, b, rb);
+    c.type = c.overlapExcess > jumpFraction * c.overlapScale ? ChangeType::Jump : ChangeType::Point;
     return c;
 }
 

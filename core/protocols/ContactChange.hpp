@@ -2,17 +2,21 @@
 // A change of the contact network between two minimized states, classified as the paper's point
 // change or jump change (Secs. III A-B).
 //
-// Criterion (sharper than the paper's |dU| vs |dG|, which is also reported): positions are
-// continuous across a point change but not across a jump change. Between the states a and b that
-// bracket the change (width w = q_b - q_a), the non-affine displacement u = r_b - affine(r_a) of a
-// continuous path with one kink is u = w (t v_a + (1 - t) v_b) + O(w^2) for some t in [0, 1], where
-// v = dr/dq from linear response on each side. The displacement excess is the largest per-disk
-// residual of the best such t (global translation removed, over disks that are non-rattlers on
-// at least one side). A
-// jump moves disks by a finite distance, so its excess does not shrink with w; a point change has
-// an excess O(w^2). The change is a jump when the excess exceeds jumpThreshold = 1e-6 <sigma>,
-// evaluated on brackets no wider than classificationWidth = 1e-7, where w^2 |d2r/dq2| is at most
-// ~1e-12 for |d2r/dq2| up to 1e2.
+// Criterion (sharper than the paper's |dU| vs |dG|, which is also reported; docs/events.md):
+// positions are continuous across a point change but not across a jump change. Between the states
+// a and b that bracket the change (width w = q_b - q_a), the non-affine displacement
+// u = r_b - affine(r_a) of a continuous path with one kink is u = w (t v_a + (1 - t) v_b) + O(w^2)
+// for some t in [0, 1], where v = dr/dq from linear response on each side. The fit uses the disks
+// that are non-rattlers on both sides (a rattler sits anywhere in its cage, so a disk captured or
+// released at the change moves arbitrarily), all disks loaded on either side only if there are
+// none. displacementExcess is the largest per-disk residual of the best t (global translation
+// removed). The classification compares contact overlaps instead of positions, so that a disk that
+// moves without load does not count: overlapExcess is the largest change of a backbone contact's
+// overlap max(sigma_ij - r_ij, 0) between b and its kink prediction, and the change is a jump when
+// it exceeds jumpFraction = 2e-2 of the mean backbone overlap (overlapScale), which follows the
+// pressure (p^(1/(alpha-1))). A rearrangement redistributes the contact forces by a finite
+// fraction; a point change changes the overlaps by O(w^2). Brackets are no wider than
+// classificationWidth = 1e-7.
 #include "protocols/QuasistaticProtocol.hpp"
 #include <string>
 #include <vector>
@@ -22,7 +26,10 @@ namespace jamscope {
 enum class ChangeType { Point, Jump };
 std::string toString(ChangeType t);
 
-constexpr double jumpThreshold = 1e-6;       ///< in units of <sigma>
+/// Backbone positions closer than this (in <sigma>) are the same state for the landscape's seams
+/// (core/landscape/Seam.cpp).
+constexpr double jumpThreshold = 1e-6;
+constexpr double jumpFraction = 2e-2;        ///< of the mean backbone overlap (see above)
 constexpr double classificationWidth = 1e-7; ///< widest bracket the classification uses
 
 struct ContactChange {
@@ -30,10 +37,12 @@ struct ContactChange {
     double bracketLow = 0, bracketHigh = 0;
     ChangeType type = ChangeType::Point;
     std::vector<PairImage> added, removed;
-    double dEnergy = 0;  ///< E(b) - E(a): U at fixed phi, H at fixed pressure
-    double dModulus = 0; ///< G(b) - G(a) for the protocol's own modulus
-    double displacementExcess = 0;
-    int stepIndex = 0; ///< the trajectory step after which the change happened
+    double dEnergy = 0;            ///< E(b) - E(a): U at fixed phi, H at fixed pressure
+    double dModulus = 0;           ///< G(b) - G(a) for the protocol's own modulus
+    double displacementExcess = 0; ///< in units of <sigma>
+    double overlapExcess = 0;      ///< in units of <sigma>
+    double overlapScale = 0;       ///< mean backbone overlap of a and b, in units of <sigma>
+    int stepIndex = 0;             ///< the trajectory step after which the change happened
 };
 
 /// Contacts in b and not in a, and in a and not in b.

@@ -202,6 +202,54 @@ private slots:
         QVERIFY(std::abs(widths[2] / widths[1] - 0.5) < 0.05);
     }
 
+    // Issue 11: the 8 x 8 crystal under polydispersity strain at p_t = 1e-4 (the CLI's `generate
+    // --crystal --nx 8 --ny 8 --phi 0.91 --seed 2`, `strain --protocol poly --ensemble pressure`).
+    // Near eta = 4.44e-4 a disk with three contacts is released and, 1e-9 later, captured again:
+    // the captured disk moves by a fraction of its cage (about the overlap scale, 7e-5), which the
+    // old absolute threshold of 1e-6 on every disk's displacement called a jump. The backbone's
+    // contact overlaps change continuously: both are point changes.
+    void rattlerCapturesArePointChanges() {
+        CrystalSpec c;
+        c.nx = c.ny = 8;
+        c.phi = 0.91;
+        c.seed = 2;
+        QuasistaticProtocol<Real> proto(
+            hexagonalCrystal<Real>(c),
+            fixtures::spec(Protocol::Polydispersity, Ensemble::FixedPressure, 1e-4));
+        const RunResult<Real> r = runStrain(proto, fixtures::run(4.5e-4, 5e-6));
+        bool captured = false;
+        for (const auto& e : r.events) {
+            QVERIFY2(
+                e.type == ChangeType::Point,
+                qPrintable(
+                    QString("%1: %2 / %3").arg(e.strain).arg(e.overlapExcess).arg(e.overlapScale)));
+            QVERIFY(e.overlapExcess < 0.1 * jumpFraction * e.overlapScale);
+            captured = captured || (e.added.size() == 3 && e.removed.empty());
+        }
+        QVERIFY(captured);
+    }
+
+    // The criterion is relative to the overlap scale, which follows p_t: the N = 16 packing's
+    // first jump under shear at fixed pressure moves the disks by about 0.03 <sigma> at every
+    // p_t, and its overlap excess stays far above jumpFraction of the mean overlap while the
+    // point changes stay far below it.
+    void classificationFollowsThePressureScale() {
+        for (double pt : {1e-4, 1e-6}) {
+            QuasistaticProtocol<Real> proto(
+                fixtures::jammed(pt), fixtures::spec(Protocol::Shear, Ensemble::FixedPressure, pt));
+            const RunResult<Real> r = runStrain(proto, fixtures::run(0.0045, 2e-5));
+            const ContactChange* jump = first(r, ChangeType::Jump);
+            QVERIFY(jump);
+            QVERIFY2(
+                jump->overlapExcess > 10 * jumpFraction * jump->overlapScale,
+                qPrintable(QString("%1 / %2").arg(jump->overlapExcess).arg(jump->overlapScale)));
+            QVERIFY(jump->overlapScale > 0.5 * pt && jump->overlapScale < 2 * pt);
+            for (const auto& e : r.events)
+                if (e.type == ChangeType::Point)
+                    QVERIFY(e.overlapExcess < 1e-3 * jumpFraction * e.overlapScale);
+        }
+    }
+
     // The hexagonal crystal becomes a disordered crystal through point changes only (Sec. III F).
     void crystalToDisorderedCrystalByPointChangesOnly() {
         CrystalSpec c;
