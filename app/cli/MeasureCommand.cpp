@@ -18,6 +18,17 @@ stresses, the shear, bulk and polydispersity moduli (affine part and total along
 path, by linear response), contacts, rattlers and force balance. Units: eps = 1, lengths of the
 file (<sigma> = 1 for generated packings). The file's own precision is used unless --precision is
 given. Poly quantities are at fixed box (the paper's Eqs.); *_fixed_phi along the fixed-phi path.
+
+Rattlers are disks with fewer than 3 contacts, removed iteratively. Energy, pressure and stresses
+use every contact. The moduli, affine parts included, use only the backbone: contacts that involve
+a rattler are left out. A rattler sits anywhere in its cage, and a contact's stiffness does not
+vanish with its overlap (alpha = 2), so a rattler touching with an overlap of 1e-16 would change
+the affine G by a finite amount (1.2 % in the case of issue 11).
+stable: the backbone Hessian at fixed box (rattlers and the two translations removed) is positive
+definite: the state is a minimum and the relaxed moduli are defined (null otherwise).
+A stable state can have G < 0 (shear_modulus_negative: true, and a note in the text output): it is
+a minimum at fixed strain, but U is concave along the quasistatic shear path, so it would not stay
+put if a shear stress were imposed instead of the strain. More in docs/observables.md.
 FILE: .h5 (an H5MD packing or trajectory), .xyz, .data/.lmp (LAMMPS data), .dump/.lammpstrj
 (LAMMPS dump).
 )";
@@ -25,7 +36,8 @@ FILE: .h5 (an H5MD packing or trajectory), .xyz, .data/.lmp (LAMMPS data), .dump
 template <class Real>
 int measureFile(const std::string& path, const PackingReadOptions& input, bool json) {
     const Packing<Real> p = readPacking<Real>(path, input);
-    const JsonObject o = measurementJson(measure(p));
+    const Measurement<Real> m = measure(p);
+    const JsonObject o = measurementJson(m);
     if (json) {
         std::cout << o.str() << '\n';
         return Ok;
@@ -33,6 +45,9 @@ int measureFile(const std::string& path, const PackingReadOptions& input, bool j
     for (const auto& [key, value] : o.fields())
         std::cout << key << std::string(key.size() < 30 ? 30 - key.size() : 1, ' ') << value
                   << '\n';
+    if (m.stable && m.shearModulus < 0)
+        std::cout << "note: G < 0 in a stable state: a minimum at fixed strain, unstable if the "
+                     "shear stress were imposed\n";
     return Ok;
 }
 

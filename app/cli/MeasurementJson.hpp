@@ -41,6 +41,7 @@ JsonObject measurementJson(const Measurement<Real>& m) {
         .number("poly_modulus_fixed_phi_affine", m.polyModulusFixedPhiAffine)
         .text("jamming", toString(m.jamming))
         .boolean("stable", m.stable)
+        .boolean("shear_modulus_negative", m.shearModulus < 0)
         .text("network", m.network)
         .text("rattler_rule", "fewer than 3 contacts, removed iteratively")
         .text("strain_convention", "x -> x + gamma (Lx/Ly) y; moduli in non-square boxes are "

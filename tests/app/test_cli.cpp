@@ -103,6 +103,24 @@ private slots:
         QVERIFY(t.out.contains("shear_modulus_affine"));
     }
 
+    // Issue 11: G < 0 in a stable state was not flagged by measure. N = 64, seed 3 at p = 1e-7
+    // has G = -1.1e-6 (affine part +0.29, so the sign is far above rounding) and a positive
+    // definite Hessian; the crystal has G > 0.
+    void negativeShearModulusIsFlagged() {
+        const QString low = path("negative.h5"), crystal = path("positive.h5");
+        QCOMPARE(
+            cli({"generate", "--n", "64", "--seed", "3", "--pressure", "1e-7", "-o", low}).code, 0);
+        QCOMPARE(cli({"generate", "--crystal", "--phi", "0.92", "-o", crystal}).code, 0);
+        const QJsonObject m = json(cli({"measure", low, "--json"}));
+        QVERIFY(m.value("stable").toBool());
+        QVERIFY(m.value("shear_modulus").toDouble() < 0);
+        QVERIFY(m.value("shear_modulus_negative").toBool());
+        QVERIFY(cli({"measure", low}).out.contains("note: G < 0 in a stable state"));
+        QVERIFY(
+            !json(cli({"measure", crystal, "--json"})).value("shear_modulus_negative").toBool());
+        QVERIFY(!cli({"measure", crystal}).out.contains("G < 0"));
+    }
+
     void crystalAndConvertRoundTrip() {
         const QString xyz = path("crystal.xyz"), h5 = path("crystal.h5"), back = path("back.xyz");
         QCOMPARE(cli({"generate", "--crystal", "--nx", "4", "--ny", "4", "--phi", "0.92",
