@@ -1,6 +1,7 @@
 #include "OutputFiles.hpp"
 #include "Arguments.hpp"
 #include "Error.hpp"
+#include "MediaFormats.hpp"
 #include "io/FileFormat.hpp"
 #include "io/PvdFile.hpp"
 #include <filesystem>
@@ -40,6 +41,8 @@ void OutputFiles::checkName(const std::string& option, const std::string& path) 
 }
 
 void OutputFiles::checkKind(const std::string& option, const std::string& path, Kind kind) const {
+    if (kind == Kind::Picture || kind == Kind::Movie)
+        return checkMediaExtension(command_ + ": " + option, path, kind == Kind::Movie);
     FileFormat format{};
     try {
         format = fileFormatOf(path);
@@ -48,6 +51,9 @@ void OutputFiles::checkKind(const std::string& option, const std::string& path, 
     }
     const std::string what = command_ + ": " + option + " '" + path + "': ";
     switch (kind) {
+    case Kind::Picture:
+    case Kind::Movie: // checked above: their extensions are not data formats
+        return;
     case Kind::Trajectory:
         if (format != FileFormat::H5md)
             throw UsageError(what + "a trajectory is an H5MD file; use .h5, .h5md or .hdf5");
