@@ -64,17 +64,28 @@ private slots:
     }
 
     // The jump in G at a point change does not shrink with the bracket (alpha = 2), but it does
-    // for alpha = 5/2, where G ~ sqrt(q - q*) on one side: a 100x narrower bracket divides it by
-    // about 10.
+    // for alpha = 5/2, where the changing contact's stiffness 1.5 x^(1/2) grows from zero with its
+    // overlap x ~ |q - q*|: dG ~ sqrt(d), d the distance from q* to the bracket end on the side
+    // where the contact exists. (Where q* falls inside each bracket is arbitrary, so the ratio of
+    // two brackets' dG is the square root of their d ratio, not of their width ratio.)
     void modulusContinuityDependsOnAlpha() {
         const ContactChange lin9 = *first(shearAtPhi(2, 0.013, 1e-9), ChangeType::Point);
         const ContactChange lin11 = *first(shearAtPhi(2, 0.013, 1e-11), ChangeType::Point);
         QVERIFY(std::abs(lin11.dModulus / lin9.dModulus - 1) < 0.05);
         const ContactChange hz9 = *first(shearAtPhi(2.5, 0.006, 1e-9), ChangeType::Point);
         const ContactChange hz11 = *first(shearAtPhi(2.5, 0.006, 1e-11), ChangeType::Point);
+        const ContactChange hz14 = *first(shearAtPhi(2.5, 0.006, 1e-14), ChangeType::Point);
         QVERIFY(std::abs(hz9.strain - hz11.strain) < 1e-9);
+        QCOMPARE(hz9.removed.size() + hz9.added.size(), std::size_t(1));
+        const double qStar = hz14.strain; // known to 5e-15, far below d at 1e-11
+        const bool removed = !hz9.removed.empty();
+        auto reach = [&](const ContactChange& e) {
+            return removed ? qStar - e.bracketLow : e.bracketHigh - qStar;
+        };
         const double ratio = std::abs(hz11.dModulus / hz9.dModulus);
-        QVERIFY2(ratio > 0.05 && ratio < 0.2, qPrintable(QString::number(ratio)));
+        const double expected = std::sqrt(reach(hz11) / reach(hz9));
+        QVERIFY2(expected < 0.5 && std::abs(ratio / expected - 1) < 0.1,
+                 qPrintable(QString("%1 %2").arg(ratio).arg(expected)));
         // Hertzian: dG/dq jumps. The slope just after the change differs from the slope just
         // before by far more than the slope changes over the same distance elsewhere.
         const double q = hz11.strain, d = 1e-4;
@@ -189,6 +200,54 @@ private slots:
         QVERIFY2(std::abs(widths[1] / widths[0] - 0.5) < 0.05,
                  qPrintable(QString::number(widths[1] / widths[0])));
         QVERIFY(std::abs(widths[2] / widths[1] - 0.5) < 0.05);
+    }
+
+    // Issue 11: the 8 x 8 crystal under polydispersity strain at p_t = 1e-4 (the CLI's `generate
+    // --crystal --nx 8 --ny 8 --phi 0.91 --seed 2`, `strain --protocol poly --ensemble pressure`).
+    // Near eta = 4.44e-4 a disk with three contacts is released and, 1e-9 later, captured again:
+    // the captured disk moves by a fraction of its cage (about the overlap scale, 7e-5), which the
+    // old absolute threshold of 1e-6 on every disk's displacement called a jump. The backbone's
+    // contact overlaps change continuously: both are point changes.
+    void rattlerCapturesArePointChanges() {
+        CrystalSpec c;
+        c.nx = c.ny = 8;
+        c.phi = 0.91;
+        c.seed = 2;
+        QuasistaticProtocol<Real> proto(
+            hexagonalCrystal<Real>(c),
+            fixtures::spec(Protocol::Polydispersity, Ensemble::FixedPressure, 1e-4));
+        const RunResult<Real> r = runStrain(proto, fixtures::run(4.5e-4, 5e-6));
+        bool captured = false;
+        for (const auto& e : r.events) {
+            QVERIFY2(
+                e.type == ChangeType::Point,
+                qPrintable(
+                    QString("%1: %2 / %3").arg(e.strain).arg(e.overlapExcess).arg(e.overlapScale)));
+            QVERIFY(e.overlapExcess < 0.1 * jumpFraction * e.overlapScale);
+            captured = captured || (e.added.size() == 3 && e.removed.empty());
+        }
+        QVERIFY(captured);
+    }
+
+    // The criterion is relative to the overlap scale, which follows p_t: the N = 16 packing's
+    // first jump under shear at fixed pressure moves the disks by about 0.03 <sigma> at every
+    // p_t, and its overlap excess stays far above jumpFraction of the mean overlap while the
+    // point changes stay far below it.
+    void classificationFollowsThePressureScale() {
+        for (double pt : {1e-4, 1e-6}) {
+            QuasistaticProtocol<Real> proto(
+                fixtures::jammed(pt), fixtures::spec(Protocol::Shear, Ensemble::FixedPressure, pt));
+            const RunResult<Real> r = runStrain(proto, fixtures::run(0.0045, 2e-5));
+            const ContactChange* jump = first(r, ChangeType::Jump);
+            QVERIFY(jump);
+            QVERIFY2(
+                jump->overlapExcess > 10 * jumpFraction * jump->overlapScale,
+                qPrintable(QString("%1 / %2").arg(jump->overlapExcess).arg(jump->overlapScale)));
+            QVERIFY(jump->overlapScale > 0.5 * pt && jump->overlapScale < 2 * pt);
+            for (const auto& e : r.events)
+                if (e.type == ChangeType::Point)
+                    QVERIFY(e.overlapExcess < 1e-3 * jumpFraction * e.overlapScale);
+        }
     }
 
     // The hexagonal crystal becomes a disordered crystal through point changes only (Sec. III F).
