@@ -6,8 +6,8 @@
 // At fixed pressure the box is one more coordinate, as in the paper's enthalpy minimization: the
 // linear size L = sqrt(A) (aspect ratio and shear strain held) with unit mass and the generalized
 // force -dH/dL = 2L (p - p_t), H = U + p_t A; a change of L carries every disk affinely.
-#include "packing/Interaction.hpp"
 #include "minimization/Minimization.hpp"
+#include "packing/Interaction.hpp"
 
 namespace jamscope {
 

@@ -356,6 +356,29 @@ bool lowestEigenpair(const SparseMatrix<Real>& h, Real& lambda, Vector<Real>& v)
 } // namespace
 
 template <class Real>
+Real LinearResponse<Real>::softestEigenvalue(int maxIterations) const {
+    if (!stable_ || dof_.empty())
+        return std::numeric_limits<Real>::quiet_NaN();
+    const SparseMatrix<Real>& h = solver_->matrix;
+    // A fixed start (the same answer every run), not orthogonal to any mode in practice.
+    Vector<Real> v(h.rows());
+    for (int k = 0; k < v.size(); ++k)
+        v[k] = Real(1) + Real(0.5) * std::sin(Real(1.3) * Real(k) + Real(0.7));
+    v.normalize();
+    Real lambda = v.dot(h * v);
+    for (int it = 0; it < maxIterations; ++it) {
+        v = solveBackbone(v);
+        v.normalize();
+        const Real next = v.dot(h * v); // the Rayleigh quotient
+        const bool settled = std::abs(next - lambda) <= Real(1e-8) * next;
+        lambda = next;
+        if (settled)
+            break;
+    }
+    return lambda;
+}
+
+template <class Real>
 Vector<Real> LinearResponse<Real>::softestMode(Real* boxEntry, Real* eigenvalue,
                                                SoftestModeMethod method) const {
     const SparseMatrix<Real>& h = solver_->matrix;

@@ -95,6 +95,11 @@ public:
     /// factorizations).
     Vector<Real> softestMode(Real* boxEntry, Real* eigenvalue,
                              SoftestModeMethod method = SoftestModeMethod::Automatic) const;
+    /// The lowest eigenvalue of the backbone Hessian of a stable state (with the box row at
+    /// fixed pressure), by inverse iteration with this factorization: a few solves, no new
+    /// factorization; fast where it matters, near a fold, where it is far below the next one.
+    /// NaN if the state is not stable.
+    Real softestEigenvalue(int maxIterations = 60) const;
 
 private:
     /// Solves the backbone system (backbone coordinates, box row last).

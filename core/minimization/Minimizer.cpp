@@ -161,6 +161,24 @@ MinimizationReport minimize(Packing<Real>& p, Interaction<Real>& interaction,
     return r;
 }
 
+namespace {
+
+bool settled(const MinimizationReport& r) {
+    return r.status == MinimizationStatus::Converged ||
+           r.status == MinimizationStatus::PrecisionFloor;
+}
+
+// The largest distance a disk moved between two states of the same disks.
+template <class Real>
+Real maxDisplacement(const Packing<Real>& a, const Packing<Real>& b) {
+    Real worst = 0;
+    for (int i = 0; i < a.size(); ++i)
+        worst = std::max(worst, (a.position(i) - b.position(i)).norm());
+    return worst;
+}
+
+} // namespace
+
 template <class Real>
 MinimizationReport minimizeNear(Packing<Real>& p, Interaction<Real>& interaction,
                                 const MinimizerSettings& s, const LinearResponse<Real>* nearby,
@@ -178,20 +196,23 @@ MinimizationReport minimizeNear(Packing<Real>& p, Interaction<Real>& interaction
         // start that is far off to FIRE.
         const Real g = gradientMeasure(p, interaction.contacts(p), s.ensemble, s.targetPressure);
         if (g < Real(nearHandOver * s.newtonSwitch * p.size())) {
-            Packing<Real> start = p;
-            MinimizationReport r = NewtonPolish<Real>(s.ensemble, s.targetPressure)
-                                       .runNear(p, interaction, s.tolerance, s.maxNewtonSteps,
-                                                nearby, &response, s.cancel);
-            const bool balanced = r.status == MinimizationStatus::Converged ||
-                                  r.status == MinimizationStatus::PrecisionFloor;
-            if (r.status == MinimizationStatus::Cancelled ||
-                (balanced && (response->stable() || !s.requireMinimum))) {
-                r.seconds = since();
-                return r;
+            const Packing<Real> start = p;
+            const NewtonPolish<Real> newton(s.ensemble, s.targetPressure);
+            // Chord steps on the nearby factorization (the state on its branch), else Newton
+            // steps (the state across a contact change from it), else the full minimization.
+            for (const LinearResponse<Real>* chord :
+                 {nearby, static_cast<decltype(nearby)>(nullptr)}) {
+                MinimizationReport r = newton.runNear(p, interaction, s.tolerance, s.maxNewtonSteps,
+                                                      chord, &response, s.cancel);
+                if (r.status == MinimizationStatus::Cancelled ||
+                    (settled(r) && (response->stable() || !s.requireMinimum) &&
+                     maxDisplacement(p, start) < Real(nearReach) * p.meanDiameter)) {
+                    r.seconds = since();
+                    return r;
+                }
+                p = start;
+                response.reset();
             }
-            // Not a minimum, or no convergence: the full minimization decides, from the start.
-            p = std::move(start);
-            response.reset();
         }
     }
     MinimizationReport r = minimize(p, interaction, s);

@@ -185,6 +185,27 @@ Packing<Real> QuasistaticProtocol<Real>::predict(const Packing<Real>& p, const S
     return q;
 }
 
+template <class Real>
+std::pair<Real, Real> QuasistaticProtocol<Real>::overlapRate(const Packing<Real>& p,
+                                                             const StateRecord<Real>& r,
+                                                             const PairImage& q) const {
+    // The affine rate of the step: d' = M d, sigma_i' per disk (Strain.hpp).
+    const StrainRates<Real> rates = strainRates(p, responseStrain(spec_));
+    Mat2<Real> M = rates.M1;
+    if (spec_.protocol == Protocol::Compression)
+        M *= -p.box.area() / p.packingFraction(); // q = phi: dA/dphi = -A / phi
+    if (spec_.ensemble == Ensemble::FixedPressure)
+        M += r.boxRate * strainRates(p, Strain::Compression).M1;
+    const Vec2<Real> d = separation(p, q);
+    const Real dist = d.norm(), sigma = p.pairDiameter(q.i, q.j);
+    Vec2<Real> rate = M * d;
+    if (r.motion.size() == p.positions.size() && r.motion.allFinite())
+        rate += r.motion.template segment<2>(2 * q.j) - r.motion.template segment<2>(2 * q.i);
+    const Real sigmaRate = (rates.sigma1[q.i] + rates.sigma1[q.j]) / Real(2);
+    const Real distRate = d.dot(rate) / dist;
+    return {Real(1) - dist / sigma, -distRate / sigma + dist * sigmaRate / (sigma * sigma)};
+}
+
 template class QuasistaticProtocol<double>;
 template class QuasistaticProtocol<long double>;
 

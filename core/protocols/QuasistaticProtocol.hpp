@@ -10,6 +10,7 @@
 #include "packing/ContactNetwork.hpp"
 #include "packing/Interaction.hpp"
 #include "protocols/Protocol.hpp"
+#include <utility>
 #include <vector>
 
 namespace jamscope {
@@ -81,6 +82,12 @@ public:
     Packing<Real> predict(const Packing<Real>& p, const StateRecord<Real>& r, double dq) const;
     /// The affine map of a step dq (no minimization).
     void applyAffineStep(Packing<Real>& p, double dq) const;
+    /// The overlap g = 1 - r/sigma_ij of a pair image at state p and its derivative dg/dq along
+    /// the path from p as its record predicts it (the derivative of predict(): the affine map,
+    /// the motion field, and the box rate at fixed pressure). A contact forms or opens where g
+    /// crosses zero, so -g / (dg/dq) predicts that strain to O(dq^2).
+    std::pair<Real, Real> overlapRate(const Packing<Real>& p, const StateRecord<Real>& r,
+                                      const PairImage& q) const;
 
 private:
     ProtocolSpec spec_;

@@ -1,11 +1,14 @@
 #pragma once
 // A run of a quasistatic protocol over a strain range: uniform steps (what the paper did) or
-// adaptive steps, with every contact change located by bisection and classified.
+// adaptive steps, with every contact change located and classified.
 //
-// Refinement: between two accepted states whose networks differ, bisect in strain, always
-// restarting from the earlier minimized state, until the bracket is narrower than the refinement
-// width (or the floating-point floor). A step may hold several changes; they are found one after
-// the other.
+// Refinement: between two accepted states whose networks differ, narrow the bracket in strain,
+// always restarting from the earlier minimized state, until it is narrower than the refinement
+// width (or the floating-point floor). The trial strains are placed around the strain that the
+// earlier state's linear response predicts for the change (the overlap of the contact that opens
+// or closes reaches zero), so that two trials usually bracket it; bisection is the safeguard and
+// can be asked for (EventLocator). A step may hold several changes; they are found one after the
+// other.
 //
 // Adaptive stepping: a step whose network is unchanged is accepted only if the minimized positions
 // agree with the linear-response prediction r + (dr/dq) dq to within predictionTolerance times the
@@ -22,6 +25,11 @@
 
 namespace jamscope {
 
+/// How a contact change is bracketed: around the strain that linear response predicts for it
+/// (a safeguarded Newton step on the overlap of the contact that opens or closes, two or three
+/// minimizations per change), or by plain bisection (about log2(step / refine) of them).
+enum class EventLocator { Predicted, Bisection };
+
 struct RunSettings {
     double target = 0;  ///< final strain (gamma, eta or phi)
     double step = 1e-4; ///< uniform step, or the initial step when adaptive (magnitude)
@@ -30,6 +38,7 @@ struct RunSettings {
     double maxStep = 1e-2;
     double minStep = 1e-12;
     double predictionTolerance = 1e-2; ///< adaptive only, relative (see above)
+    EventLocator locator = EventLocator::Predicted;
     long maxSteps = 10000000;
     const std::atomic<bool>* cancel = nullptr;
     /// BadInput unless every setting is in range.

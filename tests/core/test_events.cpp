@@ -3,6 +3,8 @@
 // (alpha = 5/2); at a jump change U itself jumps. Hyperstatic windows between a contact added and
 // one removed shrink with the pressure (figure WidthHyperstatic).
 #include "ProtocolFixtures.hpp"
+#include "io/PackingFile.hpp"
+#include "protocols/Preset.hpp"
 #include <QtTest>
 
 using namespace jamscope;
@@ -35,6 +37,48 @@ double modulusAt(double alpha, double q) {
 
 QString name(ChangeType t) {
     return QString::fromStdString(toString(t));
+}
+
+// Minimizations spent on events (all but one per step) and events found, summed over runs.
+struct LocatorCost {
+    double minimizations = 0, events = 0;
+};
+
+// The same run with both event locators: the predicted one must find the events of bisection
+// (the same type and contacts, strains within the wider bracket) with fewer minimizations. Adds
+// what the predicted locator spent to `cost`.
+void compareLocators(const Packing<Real>& start, const ProtocolSpec& spec, RunSettings run,
+                     LocatorCost& cost) {
+    QuasistaticProtocol<Real> a(start, spec);
+    QuasistaticProtocol<Real> b = a;
+    run.locator = EventLocator::Bisection;
+    const RunResult<Real> bisected = runStrain(a, run);
+    run.locator = EventLocator::Predicted;
+    const RunResult<Real> predicted = runStrain(b, run);
+    QVERIFY2(bisected.stopReason.empty() && predicted.stopReason.empty(),
+             (bisected.stopReason + predicted.stopReason).c_str());
+    QVERIFY(!bisected.events.empty());
+    QCOMPARE(predicted.events.size(), bisected.events.size());
+    for (std::size_t k = 0; k < bisected.events.size(); ++k) {
+        const ContactChange &e = bisected.events[k], &f = predicted.events[k];
+        QCOMPARE(name(f.type), name(e.type));
+        QVERIFY(f.added == e.added && f.removed == e.removed);
+        // Within the wider bracket, and a half more: at a jump that starts with a contact
+        // opening, the states within ~1e-10 of the opening come out on either side depending on
+        // the state the minimization starts from (docs/events.md), so brackets of 1e-9 from
+        // different trial strains can miss each other by that much.
+        const double width = std::max(e.bracketHigh - e.bracketLow, f.bracketHigh - f.bracketLow);
+        QVERIFY2(
+            std::abs(f.strain - e.strain) <= 1.5 * width,
+            qPrintable(
+                QString("%1: %2 %3").arg(k).arg(f.strain, 0, 'g', 15).arg(e.strain, 0, 'g', 15)));
+        QVERIFY(f.bracketHigh - f.bracketLow <= run.refine * (1 + 1e-6));
+    }
+    QVERIFY2(
+        predicted.minimizations < bisected.minimizations,
+        qPrintable(QString("%1 vs %2").arg(predicted.minimizations).arg(bisected.minimizations)));
+    cost.minimizations += double(predicted.minimizations) - double(predicted.records.size() - 1);
+    cost.events += double(predicted.events.size());
 }
 
 } // namespace
@@ -189,6 +233,36 @@ private slots:
         QVERIFY2(std::abs(widths[1] / widths[0] - 0.5) < 0.05,
                  qPrintable(QString::number(widths[1] / widths[0])));
         QVERIFY(std::abs(widths[2] / widths[1] - 0.5) < 0.05);
+    }
+
+    // The predicted event locator finds the events of bisection on every shipped preset and on
+    // seeded disordered packings of N = 64 (p = 1e-4, seed 1, as in the benchmarks) sheared at
+    // fixed phi and at fixed pressure, with fewer minimizations in every run. Over these runs it
+    // spends 5.3 minimizations per change (bisection 19; from 2.2 to 9 per run: a fold, a
+    // Hertzian contact and a rattler caged by a third contact cost most); six is the bound here.
+    // The N = 1024 benchmarks spend about 4 (docs/benchmarks.md).
+    void predictedLocatorMatchesBisection() {
+        LocatorCost cost;
+        for (const std::string& n : presetNames()) {
+            const Preset p = loadPreset(n);
+            compareLocators(readPacking<Real>(p.packingPath),
+                            fixtures::spec(p.protocol, p.ensemble, p.pressure),
+                            fixtures::run(p.to, p.step), cost);
+        }
+        JammingSpec s;
+        s.n = 64;
+        s.pressure = 1e-4;
+        s.seed = 1;
+        const Packing<Real> p = generateJammed<Real>(s).packing;
+        for (const Ensemble e : {Ensemble::FixedPhi, Ensemble::FixedPressure})
+            compareLocators(p, fixtures::spec(Protocol::Shear, e, 1e-4), fixtures::run(0.004, 2e-4),
+                            cost);
+        qInfo("predicted locator: %.0f minimizations for %.0f events (%.2f per change)",
+              cost.minimizations, cost.events, cost.minimizations / cost.events);
+        QVERIFY2(cost.minimizations <= 6 * cost.events,
+                 qPrintable(QString("%1 minimizations for %2 events")
+                                .arg(cost.minimizations)
+                                .arg(cost.events)));
     }
 
     // The hexagonal crystal becomes a disordered crystal through point changes only (Sec. III F).

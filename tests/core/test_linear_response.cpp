@@ -222,6 +222,40 @@ private slots:
         }
     }
 
+    // The lowest eigenvalue by inverse iteration with the state's own factorization (used by the
+    // event locator to extrapolate a fold) against the dense eigen-solve, at fixed phi and with
+    // the box row at fixed pressure; NaN for a state that is not a minimum. A Rayleigh quotient
+    // errs by the square of the eigenvector's error, so the stop at a change of 1e-8 in it gives
+    // the eigenvalue to about that.
+    void softestEigenvalueMatchesDense_data() {
+        QTest::addColumn<bool>("atPressure");
+        QTest::newRow("phi") << false;
+        QTest::newRow("pressure") << true;
+    }
+    void softestEigenvalueMatchesDense() {
+        QFETCH(bool, atPressure);
+        const Ensemble e = atPressure ? Ensemble::FixedPressure : Ensemble::FixedPhi;
+        const Packing<Real>& p = jammed();
+        const ContactNetwork<Real> network(p.size(), Interaction<Real>().contacts(p));
+        const LinearResponse<Real> response(p, network, e);
+        QVERIFY(response.stable());
+        Real box = 0, dense = 0;
+        QVERIFY(response.softestMode(&box, &dense, SoftestModeMethod::Dense).size() > 0);
+        const Real lambda = response.softestEigenvalue();
+        QVERIFY2(std::abs(lambda - dense) <= Real(1e-6) * dense,
+                 qPrintable(QString("%1 %2").arg(double(lambda)).arg(double(dense))));
+        // Compressed and shaken out of its minimum: not stable, no eigenvalue from a factor.
+        Packing<Real> q = p;
+        applyAffineStrain(q, Strain::Compression, Real(-0.1) * q.box.area());
+        std::mt19937_64 rng(7);
+        std::uniform_real_distribution<double> u(-1, 1);
+        for (int k = 0; k < q.positions.size(); ++k)
+            q.positions[k] += Real(0.1 * u(rng));
+        const LinearResponse<Real> unstable(
+            q, ContactNetwork<Real>(q.size(), Interaction<Real>().contacts(q)), e);
+        QVERIFY(!unstable.stable() && std::isnan(unstable.softestEigenvalue()));
+    }
+
     // The softest mode by sparse shift-and-invert (used above 200 coordinates) against the dense
     // eigen-solve: on the jammed state (lowest eigenvalue > 0) and on states compressed out of
     // force balance and displaced (lowest eigenvalue < 0, down to -0.5, which makes the shift

@@ -28,6 +28,15 @@ Real maxDeviation(const Packing<Real>& a, const Packing<Real>& b, const StateRec
     return worst;
 }
 
+// The spec of a data row of constraintsAreKept (protocol, ensemble), at p_t = 1e-3 at fixed
+// pressure.
+ProtocolSpec fetchedSpec() {
+    QFETCH(int, protocol);
+    QFETCH(int, ensemble);
+    return fixtures::spec(Protocol(protocol), Ensemble(ensemble),
+                          Ensemble(ensemble) == Ensemble::FixedPressure ? 1e-3 : 0);
+}
+
 } // namespace
 
 class TestProtocols : public QObject {
@@ -81,6 +90,34 @@ private slots:
         QVERIFY(std::abs(r.records.back().strain - target) < 1e-15);
     }
 
+    // The overlap rate dg/dq that the event locator extrapolates (QuasistaticProtocol::
+    // overlapRate) against the central difference of g along predict()'s path, for every pair
+    // within 0.05 <sigma> (contacts and gaps), in all five deformations. The path is smooth in
+    // dq, so with h = 1e-6 the difference errs by O(h^2 g''') ~ 1e-12 relative to the rate.
+    void overlapRateMatchesFiniteDifferences_data() { constraintsAreKept_data(); }
+    void overlapRateMatchesFiniteDifferences() {
+        const ProtocolSpec spec = fetchedSpec();
+        const QuasistaticProtocol<Real> proto(fixtures::jammed(1e-3), spec);
+        const Packing<Real>& p = proto.state();
+        const double h = 1e-6;
+        const Packing<Real> ahead = proto.predict(p, proto.record(), h);
+        const Packing<Real> behind = proto.predict(p, proto.record(), -h);
+        const std::vector<PairImage> pairs = findPairs(p, Real(0.05) * p.meanDiameter);
+        QVERIFY(pairs.size() > proto.record().contactSet.size());
+        Real scale = 0;
+        for (const PairImage& q : pairs)
+            scale = std::max(scale, std::abs(proto.overlapRate(p, proto.record(), q).second));
+        QVERIFY(scale > 0);
+        for (const PairImage& q : pairs) {
+            const Real rate = proto.overlapRate(p, proto.record(), q).second;
+            const Real fd = (proto.overlapRate(ahead, proto.record(), q).first -
+                             proto.overlapRate(behind, proto.record(), q).first) /
+                            Real(2 * h);
+            QVERIFY2(std::abs(rate - fd) <= Real(1e-8) * scale,
+                     qPrintable(QString("%1 %2").arg(double(rate)).arg(double(fd))));
+        }
+    }
+
     // A state reached by a step is observed with the factorization its minimization ended with
     // (chord steps on the previous state's factorization, then one factorization at the final
     // state, kept by the protocol). Its record equals that of the same state analysed by a new
@@ -88,11 +125,7 @@ private slots:
     // field to 1e-12 relative, in all five deformations.
     void reusedFactorizationGivesTheSameRecord_data() { constraintsAreKept_data(); }
     void reusedFactorizationGivesTheSameRecord() {
-        QFETCH(int, protocol);
-        QFETCH(int, ensemble);
-        const ProtocolSpec spec =
-            fixtures::spec(Protocol(protocol), Ensemble(ensemble),
-                           Ensemble(ensemble) == Ensemble::FixedPressure ? 1e-3 : 0);
+        const ProtocolSpec spec = fetchedSpec();
         QuasistaticProtocol<Real> proto(fixtures::jammed(1e-3), spec);
         for (int k = 0; k < 3; ++k) {
             const StateRecord<Real> r = proto.step(1e-5);
