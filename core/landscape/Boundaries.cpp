@@ -121,6 +121,13 @@ void findBoundaries(const Landscape<Real>& ls, LandscapeAnalysis& a) {
                     Boundary b{j, k, EdgeDirection::Phi, here, up};
                     b.position = phis.value(k) + phis.step / 2;
                     phiBoundary(ls.columns[j], k, b);
+                    // Compressed from an unjammed cell into a jammed one, the column crosses the
+                    // jamming onset: p rises continuously from zero. The unjammed side has no
+                    // loaded disk whose position the change could make discontinuous, so the
+                    // classifier's fallback to the jammed side's disks (which come from anywhere
+                    // in their cages) says nothing here; the onset is not a jump change.
+                    if (here == kUnjammed && up != kUnjammed)
+                        b.type = ChangeType::Point;
                     a.boundaries.push_back(b);
                 }
             }

@@ -297,7 +297,8 @@ private slots:
         QVERIFY(checked > 10);
     }
 
-    // Along phi the type of a boundary is that of the column's located changes between the cells.
+    // Along phi the type of a boundary is that of the column's located changes between the cells,
+    // except at the jamming onset.
     void phiBoundariesCarryTheColumnsChanges() {
         for (const Boundary& b : an().boundaries) {
             if (b.direction != EdgeDirection::Phi)
@@ -313,7 +314,10 @@ private slots:
                 }
             QVERIFY(n >= 1);
             QCOMPARE(b.events, n);
-            QCOMPARE(b.type == ChangeType::Jump, jump);
+            // Compressed from an unjammed cell into a jammed one, the boundary is the jamming
+            // onset, never a jump (core/landscape/Boundaries.cpp).
+            const bool onset = b.familyA == kUnjammed && b.familyB != kUnjammed;
+            QCOMPARE(b.type == ChangeType::Jump, jump && !onset);
         }
     }
 
