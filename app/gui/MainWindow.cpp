@@ -4,6 +4,7 @@
 #include "ExportMenu.hpp"
 #include "HelpMenu.hpp"
 #include "Inspector.hpp"
+#include "LandscapeController.hpp"
 #include "ModulusName.hpp"
 #include "NewPackingDialog.hpp"
 #include "PackingView.hpp"
@@ -95,6 +96,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     resizeDocks({plotsDock, guideDock}, {600, 300}, Qt::Vertical);
     resizeDocks({eventsDock}, {130}, Qt::Vertical);
     statusBar()->showMessage(tr("Ready"));
+    landscape_ = new LandscapeController(
+        this, engine_, [this](const QString& text, ErrorKind kind) { error(text, kind); });
 
     buildMenus();
     connectEngine();
@@ -114,6 +117,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
     restoreState(settings.value("window/state").toByteArray());
+    landscape_->arrangeDocks();
     applySettings();
     applyDisplay();
 }
@@ -246,6 +250,8 @@ void MainWindow::buildMenus() {
         file, view_, plots_, engine_.worker(),
         [this](const QString& text) { error(text, ErrorKind::System); }, this);
     file->addSeparator();
+    landscape_->addFileActions(file);
+    file->addSeparator();
     add(file, tr("&Quit"), QKeySequence::Quit, [this] { close(); });
 
     buildRunBar(menuBar()->addMenu(tr("&Run")));
@@ -263,6 +269,7 @@ void MainWindow::buildMenus() {
         QAction* a = demos->addAction(d.title);
         connect(a, &QAction::triggered, this, [this, d] { startDemo(d); });
     }
+    landscape_->addMenu(menuBar());
     // Every dock and the toolbar can be closed; here they come back.
     QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
     add(viewMenu, tr("&Fit"), QKeySequence(Qt::Key_F), [this] { view_->fitView(); });
@@ -352,6 +359,10 @@ void MainWindow::openFile(const QString& path) {
     engine_.loadPacking(path);
 }
 
+void MainWindow::openLandscape(const QString& path) {
+    landscape_->openLandscape(path);
+}
+
 void MainWindow::startDemo(const Demo& demo) {
     engine_.loadPreset(demo.preset);
     demo_ = demo;
@@ -406,6 +417,7 @@ void MainWindow::onSessionStarted(const QString& title) {
     timeline_->clearEventMarks();
     appended_ = -1;
     following_ = true;
+    landscape_->sessionStarted();
     setWindowTitle(tr("Jamscope - %1").arg(title));
 }
 
@@ -424,6 +436,7 @@ void MainWindow::onFrameReady() {
         plots_->truncate(cut);
         events_->truncate(cut);
         timeline_->truncateEventMarks(cut);
+        landscape_->historyCut(cut);
         appended_ = cut - 1;
     }
     // Frames coalesce: add every frame since the last one seen to the plots and tables.
@@ -436,6 +449,7 @@ void MainWindow::onFrameReady() {
         const ModulusName m = modulusName(f->protocol, f->ensemble);
         events_->eventModel()->setSymbols(energySymbol(f->ensemble), m.symbol, m.details);
         plots_->appendFrame(f);
+        landscape_->frameAppended(f);
         appended_ = i;
         if (!f->events.empty()) {
             events_->addEvents(f->events, i);
@@ -472,6 +486,7 @@ void MainWindow::display(const FramePtr& frame, const FramePtr& overlay) {
     status_->setFrame(frame);
     inspector_->setFrame(frame);
     plots_->setCurrentStrain(frame->strain);
+    landscape_->frameShown(frame);
     updateReadout();
 }
 
@@ -546,8 +561,13 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
 
 void MainWindow::dropEvent(QDropEvent* e) {
     const auto urls = e->mimeData()->urls();
-    if (!urls.isEmpty() && urls.first().isLocalFile())
-        openFile(urls.first().toLocalFile());
+    if (urls.isEmpty() || !urls.first().isLocalFile())
+        return;
+    const QString path = urls.first().toLocalFile();
+    if (LandscapeController::isLandscapeFile(path))
+        openLandscape(path);
+    else
+        openFile(path);
 }
 
 } // namespace jamscope

@@ -21,6 +21,7 @@ class ControlPanel;
 class EventTable;
 class ExportMenu;
 class Inspector;
+class LandscapeController;
 class PackingView;
 class PlotPanel;
 class StatusPanel;
@@ -41,6 +42,7 @@ public:
     ControlPanel* controls() const { return controls_; }
     /// File > Export: pictures, plots, movies.
     ExportMenu* exports() const { return exports_; }
+    LandscapeController* landscape() const { return landscape_; }
     /// The frame on display (the latest, or the one scrubbed to).
     FramePtr shownFrame() const { return shown_; }
     /// Errors are shown as dialogs, or (headless) collected here and printed.
@@ -62,6 +64,8 @@ public:
 public slots:
     void openPreset(const QString& name);
     void openFile(const QString& path);
+    /// Opens a landscape file in the landscape dock (in the landscape's own thread).
+    void openLandscape(const QString& path);
     void startDemo(const jamscope::Demo& demo);
     /// Generates a packing in the engine thread, with a progress dialog whose Cancel stops it
     /// (the session before it stays).
@@ -103,6 +107,7 @@ private:
     QTextBrowser* guide_;
     ExportMenu* exports_ = nullptr;
     Inspector* inspector_;
+    LandscapeController* landscape_ = nullptr;
     QLabel* readout_ = nullptr;
     QComboBox* speed_ = nullptr;
     QPointer<QProgressDialog> progress_;
