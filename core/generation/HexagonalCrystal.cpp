@@ -23,6 +23,10 @@ Packing<Real> hexagonalCrystal(const CrystalSpec& spec) {
     if (spec.nx < 1 || spec.ny < 2 || spec.ny % 2 != 0)
         throw BadInput("crystal: need nx >= 1 and an even ny >= 2 (got nx = " +
                        std::to_string(spec.nx) + ", ny = " + std::to_string(spec.ny) + ")");
+    if (static_cast<long long>(spec.nx) * spec.ny > kMaxDisks)
+        throw BadInput(
+            "crystal: nx ny = " + std::to_string(static_cast<long long>(spec.nx) * spec.ny) +
+            " disks is more than the " + std::to_string(kMaxDisks) + " Jamscope handles");
     // Soft disks may overlap: phi >= 1 is physical (only nearest neighbours touch up to 3 phi_x).
     if (!(std::isfinite(spec.phi) && spec.phi > 0 && spec.phi < 2.5))
         throw BadInput("crystal: phi must be in (0, 2.5)");

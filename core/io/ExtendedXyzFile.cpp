@@ -6,16 +6,12 @@
 #include "io/TextFile.hpp"
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
-#include <cstring>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <string_view>
 #include <type_traits>
 #include <vector>
@@ -38,15 +34,8 @@ using text::splitWhitespace;
 /// 1-based line number.
 class Text {
 public:
-    explicit Text(const std::string& path) : path_(path) {
-        std::ifstream in(path, std::ios::binary);
-        if (!in)
-            throw BadInput("'" + path + "': cannot open (" + std::strerror(errno) + ")");
-        std::ostringstream buf;
-        buf << in.rdbuf();
-        if (in.bad())
-            throw BadInput("'" + path + "': cannot read (" + std::strerror(errno) + ")");
-        text_ = buf.str();
+    explicit Text(const std::string& path)
+        : path_(path), text_(text::readFile(path, text::Lines::kMaxLine)) {
         std::string_view all(text_);
         std::size_t start = 0;
         while (start < all.size()) {
@@ -165,7 +154,9 @@ std::map<std::string, std::string> parseKeys(const Text& t) {
                 value = std::string(s.substr(vstart, i - vstart));
             }
         }
-        keys[key] = value;
+        // The extxyz grammar has no rule for a repeated key: refuse it rather than guess.
+        if (!keys.emplace(key, value).second)
+            t.fail(2, "the key '" + excerpt(key) + "' appears twice in the comment line");
     }
     return keys;
 }
@@ -214,8 +205,9 @@ Header parseHeader(const Text& t) {
                       "'");
     if (h.n <= 0)
         t.fail(1, "the number of disks N must be a positive integer, got " + std::to_string(h.n));
-    if (h.n > std::numeric_limits<int>::max() / 2)
-        t.fail(1, "N = " + std::to_string(h.n) + " is too large");
+    if (h.n > kMaxDisks)
+        t.fail(1, "N = " + std::to_string(h.n) + " disks is more than the " +
+                      std::to_string(kMaxDisks) + " Jamscope handles");
     if (t.count() < 2)
         t.fail(2, "missing the comment line (Lattice and Properties)");
     h.keys = parseKeys(t);

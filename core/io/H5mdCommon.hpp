@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace jamscope::h5md {
@@ -111,6 +112,16 @@ std::vector<T> numericAttribute(const Source& s, const std::string& object, cons
     if (hdf5::elementCount(shape) != count || shape.size() > 1)
         bad(s.path, "attribute '" + full + "' has shape " + hdf5::shapeString(shape) +
                         ", expected " + (count == 1 ? "a scalar" : std::to_string(count)));
+    if constexpr (std::is_unsigned_v<T>) {
+        // HDF5 converts a negative value to an unsigned type as 0 (a seed of -5 became 0): read
+        // signed values as such and refuse the negative ones.
+        const hdf5::Datatype type(H5Aget_type(a), "cannot get the type of '" + full + "'");
+        if (H5Tget_sign(type) == H5T_SGN_2)
+            for (long long v : hdf5::readAttribute<long long>(a, full))
+                if (v < 0)
+                    bad(s.path, "attribute '" + full + "' is " + std::to_string(v) +
+                                    ", expected a non-negative integer");
+    }
     return hdf5::readAttribute<T>(a, full);
 }
 

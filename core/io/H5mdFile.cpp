@@ -181,8 +181,9 @@ Packing<Real> readContents(const Source& s) {
     const hsize_t n = posShape[0];
     if (n == 0)
         bad(s.path, "the packing has no disks (N = 0)");
-    if (n > static_cast<hsize_t>(std::numeric_limits<int>::max() / 2))
-        bad(s.path, "N = " + std::to_string(n) + " is too large");
+    if (n > static_cast<hsize_t>(kMaxDisks))
+        bad(s.path, "N = " + std::to_string(n) + " disks is more than the " +
+                        std::to_string(kMaxDisks) + " Jamscope handles");
     auto perParticle = [&](const std::string& name) {
         const std::string full = all + "/" + name;
         if (!hdf5::exists(s.file, full))

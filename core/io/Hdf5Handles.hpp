@@ -50,11 +50,24 @@ inline herr_t check(herr_t status, const std::string& what) {
     return status;
 }
 
+/// Tells HDF5 not to shut itself down at exit; a no-op after the first call, and ineffective if
+/// another HDF5 call came first, so every Jamscope entry point makes it (QuietErrors does). HDF5
+/// 1.10 cannot free a file whose metadata is corrupt (closing it fails in the metadata cache, which
+/// keeps it and its file descriptor, with no identifier left to close it by); its shutdown at exit
+/// then loops and prints "HDF5: infinite loop closing library" and a line of interface codes after
+/// Jamscope's own message. Nothing needs that shutdown: Jamscope builds every file it writes in
+/// memory and closes every identifier itself (Handle), and the process is ending.
+inline void skipLibraryShutdownAtExit() {
+    static const herr_t once = H5dont_atexit();
+    (void)once;
+}
+
 /// Turns off HDF5's automatic error printing for its lifetime and restores the previous handler
 /// afterwards, so code around Jamscope that wants HDF5's diagnostics still gets them.
 class QuietErrors {
 public:
     QuietErrors() {
+        skipLibraryShutdownAtExit();
         H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
         H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     }
@@ -135,6 +148,10 @@ inline hid_t nativeType<int>() {
 template <>
 inline hid_t nativeType<std::uint64_t>() {
     return H5T_NATIVE_UINT64;
+}
+template <>
+inline hid_t nativeType<long long>() {
+    return H5T_NATIVE_LLONG;
 }
 
 // ---- structure -------------------------------------------------------------------------------
@@ -364,20 +381,78 @@ Dataset writeDataset(hid_t parent, const std::string& name, const T* data,
 
 // ---- reading ---------------------------------------------------------------------------------
 
-/// Reads a whole numeric dataset, converting to T. The caller checks the shape first.
+/// How many times smaller than its values a filtered (compressed) dataset may be stored. Jamscope
+/// writes no compression; other tools' deflate reaches a few hundred on constant data.
+inline constexpr hsize_t kMaxCompression = 1024;
+
+/// Number of elements of a shape whose bytes (each of size bytes) fit in limit; throws Error
+/// naming the dataset otherwise. Computed without overflow, so a forged extent of 2^64 is caught.
+inline hsize_t boundedElements(const std::vector<hsize_t>& dims, std::size_t size, hsize_t limit,
+                               const std::string& name, const std::string& what) {
+    hsize_t n = 1;
+    for (hsize_t d : dims) {
+        if (d != 0 && n > limit / d)
+            throw Error("'" + name + "' has shape " + shapeString(dims) + ", more than " + what);
+        n *= d;
+    }
+    if (size != 0 && n > limit / size)
+        throw Error("'" + name + "' has shape " + shapeString(dims) + ", more than " + what);
+    return n;
+}
+
+/// The size of the file that holds object.
+inline hsize_t fileSize(hid_t object) {
+    const Handle<H5Fclose> file(H5Iget_file_id(object), "cannot find the file of an object");
+    hsize_t size = 0;
+    check(H5Fget_filesize(file, &size), "cannot get the size of the file");
+    return size;
+}
+
+/// Checks, before anything is allocated for them, that the file really holds the values of the
+/// dataset's shape: a forged shape (an 11 kB file claiming 1e9 disks) is refused instead of making
+/// the reader allocate gigabytes. Unfiltered values must all be stored, in the file itself;
+/// filtered ones may be up to kMaxCompression times smaller.
+inline hsize_t requireStored(hid_t dataset, const std::string& name) {
+    const Datatype type(H5Dget_type(dataset), "cannot get the type of '" + name + "'");
+    const PropertyList dcpl(H5Dget_create_plist(dataset),
+                            "cannot get the creation properties of '" + name + "'");
+    const int external = H5Pget_external_count(dcpl);
+    if (external != 0)
+        throw Error("'" + name + "' is stored in external files, which Jamscope does not read");
+    const int filters = H5Pget_nfilters(dcpl);
+    if (filters < 0)
+        fail("cannot get the filters of '" + name + "'");
+    const hsize_t file = fileSize(dataset);
+    const hsize_t stored = std::min<hsize_t>(H5Dget_storage_size(dataset), file);
+    const bool compressed = filters > 0 && H5Pget_layout(dcpl) == H5D_CHUNKED;
+    const hsize_t limit = compressed ? stored * kMaxCompression : stored;
+    return boundedElements(datasetShape(dataset), H5Tget_size(type), limit, name,
+                           "the " + std::to_string(stored) + " bytes the file stores for it");
+}
+
+/// Reads a whole numeric dataset, converting to T. The caller checks the shape first; the values
+/// must be in the file (requireStored).
 template <class T>
 std::vector<T> readDataset(hid_t dataset, const std::string& name) {
-    std::vector<T> values(elementCount(datasetShape(dataset)));
+    std::vector<T> values(requireStored(dataset, name));
     if (!values.empty())
         check(H5Dread(dataset, nativeType<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
               "cannot read dataset '" + name + "'");
     return values;
 }
 
+/// Number of elements of an attribute, checked like requireStored: an attribute's values are in
+/// the file's object headers, so all of them fit in the file.
+inline hsize_t attributeElements(hid_t attribute, const std::string& name) {
+    const Datatype type(H5Aget_type(attribute), "cannot get the type of '" + name + "'");
+    return boundedElements(attributeShape(attribute), H5Tget_size(type), fileSize(attribute), name,
+                           "the file holds");
+}
+
 /// Reads a whole numeric attribute, converting to T.
 template <class T>
 std::vector<T> readAttribute(hid_t attribute, const std::string& name) {
-    std::vector<T> values(elementCount(attributeShape(attribute)));
+    std::vector<T> values(attributeElements(attribute, name));
     if (!values.empty())
         check(H5Aread(attribute, nativeType<T>(), values.data()),
               "cannot read attribute '" + name + "'");
@@ -390,7 +465,7 @@ inline std::vector<std::string> readStringAttribute(hid_t attribute, const std::
     const Datatype fileType(H5Aget_type(attribute), "cannot get the type of '" + name + "'");
     if (H5Tget_class(fileType) != H5T_STRING)
         throw Error("attribute '" + name + "' is not a string");
-    const std::size_t n = elementCount(attributeShape(attribute));
+    const std::size_t n = attributeElements(attribute, name);
     std::vector<std::string> out;
     const htri_t variable = H5Tis_variable_str(fileType);
     if (variable < 0)

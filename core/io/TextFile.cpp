@@ -4,7 +4,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 namespace jamscope::text {
 
@@ -55,18 +54,36 @@ Lines::Lines(std::string name, std::string bytes)
     }
 }
 
-Lines Lines::read(const std::string& path) {
+std::string readFile(const std::string& path, std::size_t maxLine) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         throw BadInput("'" + path + "': is a folder, not a file");
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw BadInput("'" + path + "': cannot open (" + std::strerror(errno) + ")");
-    std::ostringstream buf;
-    buf << in.rdbuf();
+    std::string out;
+    std::size_t line = 0; // length of the line being read
+    char block[1 << 16];
+    while (in) {
+        in.read(block, sizeof block);
+        const std::size_t got = static_cast<std::size_t>(in.gcount());
+        for (std::size_t k = 0; k < got; ++k)
+            line = block[k] == '\n' ? 0 : line + 1;
+        if (line > maxLine)
+            throw BadInput("'" + path + "': a line longer than " + std::to_string(maxLine) +
+                           " characters; this is not a text file of this format");
+        if (out.size() + got > kMaxFile)
+            throw BadInput("'" + path + "': larger than " + std::to_string(kMaxFile >> 20) +
+                           " MiB; this is not a packing file");
+        out.append(block, got);
+    }
     if (in.bad())
         throw BadInput("'" + path + "': cannot read (" + std::strerror(errno) + ")");
-    return Lines(path, buf.str());
+    return out;
+}
+
+Lines Lines::read(const std::string& path) {
+    return Lines(path, readFile(path, kMaxLine));
 }
 
 void Lines::fail(std::size_t lineNo, const std::string& why) const {

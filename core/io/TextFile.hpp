@@ -57,6 +57,15 @@ std::string excerpt(std::string_view text);
 
 std::vector<std::string_view> splitWhitespace(std::string_view s);
 
+/// The largest text file read: above any file of kMaxDisks disks, below what a device or a pipe
+/// given by mistake (/dev/zero) could make a reader allocate.
+inline constexpr std::size_t kMaxFile = std::size_t(1) << 30;
+
+/// The whole file at path, read in blocks: BadInput if it cannot be opened or read, is a folder, is
+/// larger than kMaxFile or has a line longer than maxLine (checked while reading, so that an
+/// endless stream without line breaks stops after maxLine bytes).
+std::string readFile(const std::string& path, std::size_t maxLine);
+
 /// A file's text as lines (a final '\r' of each removed), for line-numbered errors.
 class Lines {
 public:

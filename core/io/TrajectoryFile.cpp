@@ -396,7 +396,7 @@ void requireShape(const Source& s, const Element& e, const std::vector<hsize_t>&
 std::vector<std::string> readStrings(const Source& s, hid_t dataset, const std::string& name) {
     using namespace hdf5;
     const Datatype fileType(H5Dget_type(dataset), "cannot get the type of '" + name + "'");
-    const std::size_t n = elementCount(datasetShape(dataset));
+    const std::size_t n = requireStored(dataset, name);
     std::vector<std::string> out;
     out.reserve(n);
     const htri_t variable = H5Tis_variable_str(fileType);
@@ -498,6 +498,10 @@ Trajectory<Real> readContents(const Source& s) {
         F > static_cast<hsize_t>(std::numeric_limits<int>::max()))
         bad(s.path, "F = " + std::to_string(F) + " frames of N = " + std::to_string(N) +
                         " disks is too large");
+    if (N > static_cast<hsize_t>(kMaxDisks))
+        bad(s.path, "N = " + std::to_string(N) + " disks is more than the " +
+                        std::to_string(kMaxDisks) + " Jamscope handles");
+    hdf5::requireStored(position.value, position.name + "/value"); // before sizing by F and N
     const std::size_t frames = F, n = N;
 
     h5md::requireGroup(s, all + "/box", kKind);

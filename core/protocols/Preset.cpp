@@ -1,10 +1,11 @@
 #include "protocols/Preset.hpp"
 #include "Error.hpp"
+#include "io/TextFile.hpp"
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
+#include <set>
 #include <sstream>
 
 namespace jamscope {
@@ -48,8 +49,8 @@ double number(const std::string& file, int line, const std::string& value) {
 
 Preset loadPreset(const std::string& name, const std::string& folder) {
     const fs::path path = fs::path(folder) / (name + ".preset");
-    std::ifstream in(path);
-    if (!in) {
+    std::error_code ec;
+    if (!fs::exists(path, ec)) {
         std::string known;
         for (const auto& n : presetNames(folder))
             known += (known.empty() ? "" : ", ") + n;
@@ -59,9 +60,12 @@ Preset loadPreset(const std::string& name, const std::string& folder) {
     Preset p;
     p.name = name;
     bool hasPacking = false, hasTo = false;
-    std::string text;
-    for (int lineNo = 1; std::getline(in, text); ++lineNo) {
-        text = trim(text);
+    // Read with the text formats' bounds: a device or a binary file named .preset is refused
+    // after one long line instead of being read to the end.
+    const text::Lines lines = text::Lines::read(path.string());
+    std::set<std::string> seen;
+    for (int lineNo = 1; lineNo <= static_cast<int>(lines.count()); ++lineNo) {
+        const std::string text = trim(std::string(lines.line(static_cast<std::size_t>(lineNo))));
         if (text.empty() || text[0] == '#')
             continue;
         const auto eq = text.find('=');
@@ -69,6 +73,9 @@ Preset loadPreset(const std::string& name, const std::string& folder) {
         if (eq == std::string::npos)
             throw BadInput(file + ":" + std::to_string(lineNo) + ": expected key = value");
         const std::string key = trim(text.substr(0, eq)), value = trim(text.substr(eq + 1));
+        if (key != "description" && !seen.insert(key).second)
+            throw BadInput(file + ":" + std::to_string(lineNo) + ": '" + text::excerpt(key) +
+                           "' is given twice");
         if (key == "title")
             p.title = value;
         else if (key == "figure")
@@ -90,7 +97,8 @@ Preset loadPreset(const std::string& name, const std::string& folder) {
         } else if (key == "step")
             p.step = number(file, lineNo, value);
         else
-            throw BadInput(file + ":" + std::to_string(lineNo) + ": unknown key '" + key + "'");
+            throw BadInput(file + ":" + std::to_string(lineNo) + ": unknown key '" +
+                           text::excerpt(key) + "'");
     }
     if (!hasPacking || !hasTo)
         throw BadInput(path.string() + ": a preset needs 'packing' and 'to'");
