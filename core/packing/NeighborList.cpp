@@ -1,7 +1,10 @@
 #include "packing/NeighborList.hpp"
+#include "Error.hpp"
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <string>
 #include <tuple>
 
 namespace jamscope {
@@ -12,17 +15,39 @@ bool PairImage::operator<(const PairImage& o) const {
 
 namespace {
 
+/// x as a long long, clamped far inside its range. Validated packings (Packing::validate: |gamma|
+/// and every fractional coordinate within kMaxPeriods) never reach the clamp; it keeps the
+/// conversion defined for any input.
+template <class Real>
+long long wideInt(Real x) {
+    const Real bound = Real(1LL << 62);
+    return static_cast<long long>(std::clamp(x, -bound, bound));
+}
+
+/// An image offset as the int of PairImage. Validated packings always fit; anything else is refused
+/// rather than wrapped around (a wrapped offset made touching disks miss each other: energy 0).
+int imageOffset(long long n) {
+    if (n < std::numeric_limits<int>::min() || n > std::numeric_limits<int>::max())
+        throw BadInput("a lattice image offset of " + std::to_string(n) +
+                       " periods cannot be represented (Packing::validate refuses such states)");
+    return static_cast<int>(n);
+}
+
 // The cell in the reduced basis a1, a2' = a2 - k a1 with k = round(gamma), which keeps the cell as
 // close to rectangular as the strain allows. Offsets found here are converted back to (a1, a2).
+// k is wide: a tilt of 2.6e9 overflowed an int (and the cell, unreduced, made the search hang).
 template <class Real>
 struct ReducedCell {
     Real Lx, Ly, g; // g = gamma - k
-    int k;
+    long long k;
     Real width1, width2; // distances between opposite cell faces
     explicit ReducedCell(const Box<Real>& b) : Lx(b.Lx), Ly(b.Ly) {
-        k = static_cast<int>(std::floor(b.gamma + Real(0.5)));
-        g = b.gamma - Real(k);
-        width1 = Lx * Ly / std::sqrt(g * g * Lx * Lx + Ly * Ly);
+        const Real kr = std::floor(b.gamma + Real(0.5));
+        k = wideInt(kr);
+        g = b.gamma - kr;
+        // Lx Ly / |a2'|, written so that no square overflows for a box of 1e300.
+        const Real aspect = Ly / Lx;
+        width1 = Ly / std::sqrt(g * g + aspect * aspect);
         width2 = Ly;
     }
     Vec2<Real> fractional(Real x, Real y) const {
@@ -34,13 +59,15 @@ struct ReducedCell {
         const Real dy = Ly * ds.y();
         return dx * dx + dy * dy;
     }
-    PairImage toOriginal(int i, int j, int m1, int m2) const { return {i, j, m1 - k * m2, m2}; }
+    PairImage toOriginal(int i, int j, long long m1, long long m2) const {
+        return {i, j, imageOffset(m1 - k * m2), imageOffset(m2)};
+    }
 };
 
 template <class Real>
 struct Wrapped {
     std::vector<Vec2<Real>> s; // fractional coordinates in [0, 1)
-    std::vector<std::array<int, 2>> shift;
+    std::vector<std::array<long long, 2>> shift;
 };
 
 template <class Real>
@@ -53,7 +80,7 @@ Wrapped<Real> wrap(const Packing<Real>& p, const ReducedCell<Real>& c) {
         const Real f1 = std::floor(s.x()), f2 = std::floor(s.y());
         s.x() -= f1;
         s.y() -= f2;
-        int k1 = static_cast<int>(f1), k2 = static_cast<int>(f2);
+        long long k1 = wideInt(f1), k2 = wideInt(f2);
         // Rounding can put a coordinate exactly at 1: that is 0 in the next cell over.
         if (s.x() >= Real(1)) {
             s.x() = 0;
@@ -82,9 +109,15 @@ void consider(const Packing<Real>& p, const ReducedCell<Real>& c, const Wrapped<
     const Real reach = p.pairDiameter(i, j) + range;
     if (c.distance2(ds) >= reach * reach)
         return;
-    const int n1 = m1 - w.shift[j][0] + w.shift[i][0];
-    const int n2 = m2 - w.shift[j][1] + w.shift[i][1];
+    const long long n1 = m1 - w.shift[j][0] + w.shift[i][0];
+    const long long n2 = m2 - w.shift[j][1] + w.shift[i][1];
     out.push_back(c.toOriginal(i, j, n1, n2));
+}
+
+/// A bound of the image loops as an int (clamped: r1, r2 are small for every valid packing).
+template <class Real>
+int imageBound(Real x) {
+    return static_cast<int>(std::clamp(x, Real(-(1 << 30)), Real(1 << 30)));
 }
 
 template <class Real>
@@ -95,21 +128,39 @@ void allImages(const Packing<Real>& p, const ReducedCell<Real>& c, const Wrapped
     for (int i = 0; i < p.size(); ++i)
         for (int j = i + 1; j < p.size(); ++j) {
             const Real d1 = w.s[j].x() - w.s[i].x(), d2 = w.s[j].y() - w.s[i].y();
-            const int lo2 = static_cast<int>(std::ceil(-d2 - r2)),
-                      hi2 = static_cast<int>(std::floor(-d2 + r2));
-            const int lo1 = static_cast<int>(std::ceil(-d1 - r1)),
-                      hi1 = static_cast<int>(std::floor(-d1 + r1));
+            const int lo2 = imageBound(std::ceil(-d2 - r2)), hi2 = imageBound(std::floor(-d2 + r2));
+            const int lo1 = imageBound(std::ceil(-d1 - r1)), hi1 = imageBound(std::floor(-d1 + r1));
             for (int m2 = lo2; m2 <= hi2; ++m2)
                 for (int m1 = lo1; m1 <= hi1; ++m1)
                     consider(p, c, w, range, i, j, m1, m2, out);
         }
 }
 
+/// Cells along a1 and a2: each at least rc wide, at least 3 (cellListApplies) and together at
+/// most max(N, 9). More cells than disks only cost memory and time: a box of 1e5 holding two disks
+/// asked for 1e10 cells, one of 1e12 overflowed int. Computed in Real, converted once bounded.
+template <class Real>
+std::array<int, 2> gridSize(const Packing<Real>& p, const ReducedCell<Real>& c, Real range) {
+    const Real rc = cutoff(p, range);
+    const Real most = Real(std::max(p.size(), 9));
+    Real f1 = std::min(std::floor(c.width1 / rc), std::floor(most / Real(3)));
+    Real f2 = std::min(std::floor(c.width2 / rc), std::floor(most / Real(3)));
+    if (f1 * f2 > most) {
+        const Real side = std::floor(std::sqrt(most));
+        if (f1 < side)
+            f2 = std::floor(most / f1);
+        else if (f2 < side)
+            f1 = std::floor(most / f2);
+        else
+            f1 = f2 = side;
+    }
+    return {static_cast<int>(f1), static_cast<int>(f2)};
+}
+
 template <class Real>
 void cellList(const Packing<Real>& p, const ReducedCell<Real>& c, const Wrapped<Real>& w,
               Real range, std::vector<PairImage>& out) {
-    const Real rc = cutoff(p, range);
-    const int n1 = static_cast<int>(c.width1 / rc), n2 = static_cast<int>(c.width2 / rc);
+    const auto [n1, n2] = gridSize(p, c, range);
     // Bucket the disks by cell (counting sort: head offsets, then members).
     const int cells = n1 * n2;
     std::vector<int> cellOf(p.size()), start(cells + 1, 0), members(p.size());

@@ -1,7 +1,11 @@
 #include "packing/Packing.hpp"
 #include "Error.hpp"
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numeric>
 #include <sstream>
+#include <vector>
 
 namespace jamscope {
 
@@ -10,6 +14,78 @@ template <class Real>
 bool finite(Real x) {
     return std::isfinite(x);
 }
+template <class Real>
+std::string text(Real x) {
+    std::ostringstream out;
+    out << static_cast<double>(x);
+    return out.str();
+}
+
+/// Offsets between disks are ints: the strain and the spread of the disks' fractional coordinates
+/// must stay within kMaxPeriods (a tilt of 2.6e11 wrapped an offset around and touching disks had
+/// U = 0), and squared lengths within the range of Real.
+template <class Real>
+void checkRepresentable(const Packing<Real>& p) {
+    const Box<Real>& b = p.box;
+    if (b.Lx > Real(kMaxEdge) || b.Ly > Real(kMaxEdge) || std::abs(b.gamma) * b.Lx > Real(kMaxEdge))
+        throw BadInput("the box (Lx = " + text(b.Lx) + ", Ly = " + text(b.Ly) +
+                       ", tilt gamma Lx = " + text(b.gamma * b.Lx) + ") is beyond " +
+                       text(kMaxEdge) + ": its squared lengths cannot be represented");
+    if (std::abs(b.gamma) > Real(kMaxPeriods))
+        throw BadInput("the shear strain gamma = " + text(b.gamma) + " is beyond +-" +
+                       text(kMaxPeriods) + ": lattice image offsets could not be represented");
+    // The extremes of each fractional coordinate, and the disks at them.
+    const Vec2<Real> s0 = b.fractional(p.position(0));
+    Real lo[2] = {s0.x(), s0.y()}, hi[2] = {s0.x(), s0.y()};
+    int first[2] = {0, 0}, last[2] = {0, 0};
+    for (int i = 1; i < p.size(); ++i) {
+        const Vec2<Real> s = b.fractional(p.position(i));
+        for (int c = 0; c < 2; ++c) {
+            if (s[c] < lo[c])
+                lo[c] = s[c], first[c] = i;
+            if (s[c] > hi[c])
+                hi[c] = s[c], last[c] = i;
+        }
+    }
+    for (int c = 0; c < 2; ++c)
+        if (!(hi[c] - lo[c] <= Real(kMaxPeriods)))
+            throw BadInput("disks " + std::to_string(std::min(first[c], last[c])) + " and " +
+                           std::to_string(std::max(first[c], last[c])) + " are " +
+                           text(hi[c] - lo[c]) + " periods of the cell apart, more than " +
+                           text(kMaxPeriods) + ": lattice image offsets could not be represented");
+}
+
+/// Two disks at the same position (or so close that their squared distance underflows) have a
+/// contact force without direction (r_ij / |r_ij| = 0 / 0): the state is not a packing. Disks are
+/// sorted by their wrapped fractional coordinates, where coinciding disks are neighbours.
+template <class Real>
+void checkDistinctPositions(const Packing<Real>& p) {
+    std::vector<Vec2<Real>> s(static_cast<std::size_t>(p.size()));
+    for (int i = 0; i < p.size(); ++i) {
+        Vec2<Real> f = p.box.fractional(p.position(i));
+        f.x() -= std::floor(f.x());
+        f.y() -= std::floor(f.y());
+        s[static_cast<std::size_t>(i)] = f;
+    }
+    std::vector<int> order(s.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+        const Vec2<Real>&u = s[static_cast<std::size_t>(a)], &v = s[static_cast<std::size_t>(b)];
+        return u.x() < v.x() || (u.x() == v.x() && (u.y() < v.y() || (u.y() == v.y() && a < b)));
+    });
+    for (std::size_t k = 1; k < order.size(); ++k) {
+        const int i = std::min(order[k - 1], order[k]), j = std::max(order[k - 1], order[k]);
+        Vec2<Real> ds = s[static_cast<std::size_t>(j)] - s[static_cast<std::size_t>(i)];
+        ds.x() -= std::round(ds.x());
+        ds.y() -= std::round(ds.y());
+        if (p.box.cartesian(ds).squaredNorm() < std::numeric_limits<Real>::min())
+            throw BadInput("disks " + std::to_string(i) + " and " + std::to_string(j) +
+                           " are at the same position (" + text(p.positions[2 * i]) + ", " +
+                           text(p.positions[2 * i + 1]) +
+                           "), up to a period: the force between them has no direction");
+    }
+}
+
 } // namespace
 
 template <class Real>
@@ -39,6 +115,9 @@ void Packing<Real>::validate() const {
     std::ostringstream why;
     if (size() == 0)
         throw BadInput("the packing has no disks (N = 0)");
+    if (size() > kMaxDisks)
+        throw BadInput("N = " + std::to_string(size()) + " disks is more than the " +
+                       std::to_string(kMaxDisks) + " Jamscope handles");
     if (positions.size() != 2 * delta.size()) {
         why << "inconsistent N: " << positions.size() / 2 << " positions but " << delta.size()
             << " diameters";
@@ -63,6 +142,7 @@ void Packing<Real>::validate() const {
             throw BadInput(why.str());
         }
     }
+    checkRepresentable(*this);
     const Real shortest = box.shortestImage();
     const Real largest = maxDiameter();
     if (largest >= shortest) {
@@ -71,6 +151,7 @@ void Packing<Real>::validate() const {
             << static_cast<double>(shortest) << ")";
         throw BadInput(why.str());
     }
+    checkDistinctPositions(*this);
 }
 
 template <class Real>

@@ -2,11 +2,25 @@
 // A packing of soft disks in a periodic box (paper Sec. II). Diameters follow DESIGN.md section 1:
 // sigma_i = <sigma> (1 + eta delta_i), with the delta_i fixed per particle and eta the
 // polydispersity (polydispersity strain changes eta with delta fixed).
-#include "packing/Box.hpp"
 #include "Real.hpp"
+#include "packing/Box.hpp"
 #include <cstdint>
 
 namespace jamscope {
+
+/// The most disks a packing may have. Far above what the engine's exact linear algebra handles in
+/// reasonable time (a strain run at N = 65536 takes hours), far below what would exhaust memory
+/// before a single step: readers and generators check a declared N against it before allocating.
+inline constexpr long long kMaxDisks = 1LL << 22;
+
+/// Lattice image offsets are ints (PairImage): |gamma|, and the spread of the disks' fractional
+/// coordinates (in periods of the cell), may be at most this large, so that the offset between
+/// any two disks in contact, about the spread plus |gamma| times the contact's height in periods,
+/// fits an int.
+inline constexpr double kMaxPeriods = double(1 << 30);
+
+/// The largest box edge: its square, and the cell area, must not overflow (1e150^2 = 1e300).
+inline constexpr double kMaxEdge = 1e150;
 
 template <class Real>
 struct Packing {
@@ -30,8 +44,10 @@ struct Packing {
     /// Sum of disk areas.
     Real diskArea() const;
 
-    /// Throws BadInput with a clear message if the packing is not a valid state: N = 0, a
-    /// non-finite value, a diameter <= 0, alpha <= 1, a non-positive box, a disk that overlaps its
+    /// Throws BadInput with a clear message if the packing is not a valid state: N = 0 or above
+    /// kMaxDisks, a non-finite value, a diameter <= 0, alpha <= 1, a non-positive box or one
+    /// beyond kMaxEdge, |gamma| or the disks' spread in periods of the cell beyond kMaxPeriods, two
+    /// disks at the same position (their contact force has no direction), a disk that overlaps its
     /// own periodic image, or arrays of inconsistent length.
     void validate() const;
 };
