@@ -12,6 +12,20 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_compile_options(-Wall -Wextra)
 
+# Sanitizer and fuzzing builds (tests/run-all.sh): JAMSCOPE_SANITIZE is a -fsanitize list
+# ("address,undefined" or "thread"); JAMSCOPE_FUZZ (clang) instruments everything for libFuzzer
+# and adds the fuzz_NAME executables of tests/fuzz.
+set(JAMSCOPE_SANITIZE "" CACHE STRING "-fsanitize= list for the whole build (empty: none)")
+option(JAMSCOPE_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(JAMSCOPE_SANITIZE)
+  add_compile_options(-fsanitize=${JAMSCOPE_SANITIZE} -fno-omit-frame-pointer
+    -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${JAMSCOPE_SANITIZE})
+endif()
+if(JAMSCOPE_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # The whole dependency set is settled here, even where only later parts use it, so that CI installs
 # it from the start (see DESIGN.md section 5 for the Debian 12 packages).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
