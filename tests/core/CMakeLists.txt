@@ -35,3 +35,8 @@ jamscope_add_test(test_landscape_file test_landscape_file.cpp LandscapeFixtures.
 target_include_directories(test_landscape_file PRIVATE ${HDF5_INCLUDE_DIRS})
 jamscope_add_test(test_landscape_cli test_landscape_cli.cpp LandscapeFixtures.hpp)
 add_dependencies(test_landscape_cli jamscope-cli)
+# test_hostile_input reads the fuzz corpus's forged files (tests/fuzz/corpus).
+jamscope_add_test(test_hostile_input test_hostile_input.cpp)
+set_target_properties(test_hostile_input PROPERTIES AUTOMOC ON)
+target_compile_definitions(test_hostile_input PRIVATE
+  JAMSCOPE_FUZZ_CORPUS="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")
