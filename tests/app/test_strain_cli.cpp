@@ -1,6 +1,7 @@
 // jamscope-cli strain end to end: presets, the events JSON other tools read, bad input, and the
 // faults of issue 11: outputs checked before the run and written all or nothing, steps that cannot
-// change the strain, SIGINT, SIGTERM and SIGKILL, a read-only folder, a full disk.
+// change the strain, SIGINT, SIGTERM and SIGKILL, a read-only folder, a full disk (a file size
+// limit, and a small tmpfs).
 #include "CliFaults.hpp"
 #include "ExitCodes.hpp"
 #include "ProcessRun.hpp"
@@ -15,6 +16,9 @@
 #include <QtTest>
 #include <cfloat>
 #include <csignal>
+#include <cstring>
+#include <sched.h>
+#include <sys/mount.h>
 
 namespace {
 
@@ -534,6 +538,30 @@ private slots:
                  qPrintable(r.err));
         QVERIFY(!QFile::exists(t) && contents(e) == oldE && contents(f) == oldF);
         QVERIFY(temporaries(dir.path()).isEmpty());
+    }
+
+    // A really full disk: a 128 KiB tmpfs, mounted in a mount namespace of this test process
+    // alone, so that nothing outlives the test (CI runs as root, which may mount). The first
+    // trajectory fits; the second, written beside the first before it replaces it, does not.
+    void fullTmpfs() {
+        QVERIFY2(::unshare(CLONE_NEWNS) == 0, std::strerror(errno));
+        QVERIFY2(::mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) == 0,
+                 std::strerror(errno));
+        const QString disk = path("tmpfs");
+        QVERIFY(QDir().mkpath(disk));
+        QVERIFY2(::mount("tmpfs", disk.toLocal8Bit().constData(), "tmpfs", 0, "size=128k") == 0,
+                 std::strerror(errno));
+        const QString t = disk + "/t.h5";
+        QCOMPARE(cli({"strain", path("g.h5"), "--to", "1e-4", "-o", t}).code, 0);
+        const QByteArray old = contents(t);
+        QVERIFY(old.size() > 65536);
+        const Run r = cli({"strain", path("g.h5"), "--to", "2e-4", "-o", t});
+        QCOMPARE(r.code, int(jamscope::Failure));
+        QVERIFY2(r.err.contains("cannot write '" + t + "': No space left on device"),
+                 qPrintable(r.err));
+        QVERIFY(contents(t) == old);
+        QVERIFY(temporaries(disk).isEmpty());
+        QCOMPARE(::umount2(disk.toLocal8Bit().constData(), MNT_DETACH), 0);
     }
 };
 
