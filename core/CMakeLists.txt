@@ -38,6 +38,7 @@ add_library(jamscope_core STATIC
   minimization/LinearResponse.cpp
   minimization/Minimizer.cpp
   minimization/NewtonPolish.cpp
+  minimization/ResponseCache.cpp
   observables/Measurement.cpp
   packing/Box.cpp
   packing/ContactNetwork.cpp
@@ -52,6 +53,7 @@ add_library(jamscope_core STATIC
   protocols/StrainRun.cpp
   session/Frame.cpp
   session/FrameHistory.cpp
+  session/RunFrames.cpp
   session/Session.cpp
   session/StoredFrame.cpp
 )
