@@ -389,9 +389,8 @@ template <class Real>
 Packing<Real> parse(const Lines& t, const LammpsOptions& options) {
     const Header<Real> h = parseHeader<Real>(t);
     const long long atomCount = countOf(h.counts, "atoms");
-    if (atomCount > kMaxDisks)
-        t.fail("N = " + std::to_string(atomCount) + " atoms is more than the " +
-               std::to_string(kMaxDisks) + " disks Jamscope handles");
+    if (atomCount > std::numeric_limits<int>::max() / 2)
+        t.fail("N = " + std::to_string(atomCount) + " atoms is too large");
     const bool native = !h.jamscope.empty();
     std::optional<lammps::Native<Real>> jamscope;
     if (native) {
