@@ -34,10 +34,9 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -
 cmake --build build-asan -j"$jobs" --target jamscope-cli fuzz_replay "${sanitized_tests[@]}"
 step "tests and fuzz corpus under AddressSanitizer + UndefinedBehaviorSanitizer"
 # HDF5 asks malloc for absurd sizes on some corrupt files and handles the failure: let malloc
-# fail as it would without the sanitizer. Qt and HDF5 keep their caches to exit (reachable, not
-# leaks); tests/lsan.supp names the few one-time allocations of theirs that LeakSanitizer cannot
-# see from a root.
-export ASAN_OPTIONS=allocator_may_return_null=1:detect_leaks=1:abort_on_error=1
+# fail as it would without the sanitizer. tests/asan.supp and tests/lsan.supp name HDF5 1.10's
+# own over-read and the memory it keeps for corrupt files, found by the corpus's bit flips.
+export ASAN_OPTIONS=allocator_may_return_null=1:detect_leaks=1:abort_on_error=1:suppressions=$root/tests/asan.supp
 export LSAN_OPTIONS=suppressions=$root/tests/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 pattern=$(IFS='|'; echo "${sanitized_tests[*]}")
