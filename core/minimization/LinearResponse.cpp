@@ -84,6 +84,19 @@ struct LinearResponse<Real>::Solver {
 
 namespace {
 
+/// The upper triangle of P H P^T. The symmetric permutation leaves each column's row indices
+/// unsorted, which Eigen's sparse assignments (the cast to double) and factorizations assume
+/// sorted (an assertion fails in a build with assertions on); transposing twice sorts them.
+template <class Real>
+SparseMatrix<Real>
+permutedUpper(const SparseMatrix<Real>& h,
+              const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>& p) {
+    SparseMatrix<Real> twisted(h.rows(), h.cols());
+    twisted.template selfadjointView<Eigen::Upper>() =
+        h.template selfadjointView<Eigen::Upper>().twistedBy(p);
+    return SparseMatrix<Real>(SparseMatrix<Real>(twisted.transpose()).transpose());
+}
+
 // Whether LDL^T pivots D show a positive definite matrix: every pivot positive beyond the rounding
 // floor of the factorization (a pivot at rounding level means a floppy mode: unjammed, or a
 // mechanism). +1 positive definite, -1 not, 0 undecided at this precision.
@@ -174,9 +187,7 @@ LinearResponse<Real>::LinearResponse(const Packing<Real>& p, const ContactNetwor
         o->p = o->pinv.inverse();
         ordering_ = std::move(o);
     }
-    SparseMatrix<Real> permuted(m, m);
-    permuted.template selfadjointView<Eigen::Upper>() =
-        h.template selfadjointView<Eigen::Upper>().twistedBy(ordering_->p);
+    const SparseMatrix<Real> permuted = permutedUpper(h, ordering_->p);
     // A stable minimum has a positive definite backbone Hessian.
     if constexpr (Solver::refine) {
         solver_->fast.compute(permuted.template cast<double>());
@@ -226,9 +237,7 @@ Vector<Real> LinearResponse<Real>::solveBackbone(const Vector<Real>& rhs) const 
         r = rhs - solver_->matrix * x;
     }
     // Refinement does not converge (kappa(H) near 1/eps_double): the long-double factor.
-    SparseMatrix<Real> permuted(rhs.size(), rhs.size());
-    permuted.template selfadjointView<Eigen::Upper>() =
-        solver_->matrix.template selfadjointView<Eigen::Upper>().twistedBy(P);
+    const SparseMatrix<Real> permuted = permutedUpper(solver_->matrix, P);
     typename Solver::template Factor<Real> exact(permuted);
     return Pinv * Vector<Real>(exact.solve(Vector<Real>(P * rhs)));
 }
