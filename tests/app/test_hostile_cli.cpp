@@ -34,10 +34,18 @@ class TestHostileCli : public QObject {
         return f.fileName();
     }
 
+    // One line of stderr, not counting the AddressSanitizer's notes that an absurd allocation
+    // returned null (HDF5 asks for such sizes on some corrupt files and handles the failure; the
+    // sanitizer build runs with allocator_may_return_null).
     static void refused(const ProcessRun& r, const QString& message) {
         QCOMPARE(r.code, int(jamscope::BadUsage));
         QVERIFY2(r.err.contains(message), qPrintable(r.err));
-        QCOMPARE(r.err.count('\n'), 1);
+        QStringList lines = r.err.split('\n', Qt::SkipEmptyParts);
+        lines.removeIf([](const QString& l) {
+            return l.startsWith("==") && l.contains("WARNING: AddressSanitizer failed to allocate");
+        });
+        QCOMPARE(lines.size(), 1);
+        QVERIFY(r.err.endsWith('\n'));
     }
 
 private slots:

@@ -129,6 +129,24 @@ Outcome runCli(const std::vector<std::string>& argv) {
     return o;
 }
 
+/// stderr without the AddressSanitizer's notes that an absurd allocation returned null
+/// ("==PID==WARNING: AddressSanitizer failed to allocate ..."): HDF5 asks for such sizes on some
+/// corrupt files and handles the failure; the note is the sanitizer's (allocator_may_return_null),
+/// not the program's output.
+std::string withoutAllocationNotes(const std::string& err) {
+    std::string out;
+    std::size_t at = 0;
+    while (at < err.size()) {
+        const std::size_t end = std::min(err.find('\n', at), err.size());
+        const std::string line = err.substr(at, end - at);
+        if (!(line.rfind("==", 0) == 0 &&
+              line.find("WARNING: AddressSanitizer failed to allocate") != std::string::npos))
+            out += line + (end < err.size() ? "\n" : "");
+        at = end + 1;
+    }
+    return out;
+}
+
 int replayCli(const std::string& cli, const Target& t, const fs::path& folder) {
     const fs::path dir =
         fs::temp_directory_path() / ("jamscope-fuzz-cli-" + std::to_string(getpid()));
@@ -141,7 +159,8 @@ int replayCli(const std::string& cli, const Target& t, const fs::path& folder) {
         std::vector<std::string> argv = {cli, "measure", input.string()};
         if (std::string(t.name) == "trajectory")
             argv.insert(argv.end(), {"--frame", "0"});
-        const Outcome o = runCli(argv);
+        Outcome o = runCli(argv);
+        o.err = withoutAllocationNotes(o.err);
         const int code = WIFEXITED(o.status) ? WEXITSTATUS(o.status) : -WTERMSIG(o.status);
         const bool hdf5Noise = o.err.find("HDF5-DIAG") != std::string::npos ||
                                o.err.find("infinite loop") != std::string::npos;
