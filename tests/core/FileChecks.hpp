@@ -2,8 +2,10 @@
 // Checks shared by the file-format tests: packings compared bit for bit, and exceptions expected
 // with the words their message must contain.
 #include "packing/Packing.hpp"
+#include <QDir>
 #include <QString>
 #include <QStringList>
+#include <QTemporaryDir>
 #include <QtTest>
 #include <charconv>
 #include <cmath>
@@ -14,12 +16,18 @@
 
 namespace checks {
 
+/// x with enough digits to round-trip, independent of the locale.
 template <class Real>
-QString text(Real x) {
+std::string digits(Real x) {
     char buf[64];
     const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general,
                                  std::numeric_limits<Real>::max_digits10);
-    return QString::fromStdString(std::string(buf, r.ptr));
+    return std::string(buf, r.ptr);
+}
+
+template <class Real>
+QString text(Real x) {
+    return QString::fromStdString(digits(x));
 }
 
 /// The first difference between a and b (every value compared with == and its sign bit), or "".
@@ -72,6 +80,11 @@ inline void writeText(const std::string& path, const std::string& contents) {
 inline std::string readText(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+/// The file names in dir, to check that nothing (no temporary) is left behind.
+inline QStringList entries(const QTemporaryDir& dir) {
+    return QDir(dir.path()).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot);
 }
 
 } // namespace checks

@@ -9,6 +9,8 @@
 #include "io/Hdf5Handles.hpp"
 #include "io/PackingFile.hpp"
 
+#include "FileChecks.hpp"
+
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -24,6 +26,11 @@
 
 using namespace jamscope;
 namespace fs = std::filesystem;
+using checks::digits;
+using checks::entries;
+using checks::messageOf;
+using checks::readText;
+using checks::writeText;
 
 namespace {
 
@@ -51,90 +58,6 @@ Packing<Real> fixture() {
     p.positions[4] -= Real(3) / Real(2) * p.box.Lx;
     p.validate();
     return p;
-}
-
-/// x with enough digits to round-trip, independent of the locale.
-template <class Real>
-std::string digits(Real x) {
-    char buf[64];
-    const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general,
-                                 std::numeric_limits<Real>::max_digits10);
-    return std::string(buf, r.ptr);
-}
-
-/// The first difference between a and b, comparing every value with == and the sign bit (so that
-/// equal means bit for bit), or "" if there is none.
-template <class Real>
-QString difference(const Packing<Real>& a, const Packing<Real>& b) {
-    auto num = [](Real x) { return QString::fromStdString(digits(x)); };
-    auto same = [](Real x, Real y) { return x == y && std::signbit(x) == std::signbit(y); };
-    auto scalar = [&](const char* what, Real x, Real y) {
-        return same(x, y) ? QString() : QString("%1: %2 vs %3").arg(what, num(x), num(y));
-    };
-    for (const QString& s : {scalar("Lx", a.box.Lx, b.box.Lx), scalar("Ly", a.box.Ly, b.box.Ly),
-                             scalar("gamma", a.box.gamma, b.box.gamma), scalar("eta", a.eta, b.eta),
-                             scalar("meanDiameter", a.meanDiameter, b.meanDiameter),
-                             scalar("alpha", a.alpha, b.alpha)})
-        if (!s.isEmpty())
-            return s;
-    if (a.seed != b.seed)
-        return QString("seed: %1 vs %2").arg(a.seed).arg(b.seed);
-    if (a.positions.size() != b.positions.size() || a.delta.size() != b.delta.size())
-        return "sizes differ";
-    for (Eigen::Index k = 0; k < a.positions.size(); ++k)
-        if (!same(a.positions[k], b.positions[k]))
-            return QString("position %1: %2 vs %3")
-                .arg(k)
-                .arg(num(a.positions[k]), num(b.positions[k]));
-    for (Eigen::Index k = 0; k < a.delta.size(); ++k)
-        if (!same(a.delta[k], b.delta[k]))
-            return QString("delta %1: %2 vs %3").arg(k).arg(num(a.delta[k]), num(b.delta[k]));
-    return {};
-}
-
-#define COMPARE_PACKINGS(a, b)                                                                     \
-    do {                                                                                           \
-        const QString diff_ = difference(a, b);                                                    \
-        QVERIFY2(diff_.isEmpty(), qPrintable(diff_));                                              \
-    } while (false)
-
-/// Runs f and returns the message of the E it throws; a different exception or none is reported
-/// as a message that the callers' checks reject.
-template <class E, class F>
-QString messageOf(F&& f) {
-    try {
-        f();
-    } catch (const E& e) {
-        return QString::fromStdString(e.what());
-    } catch (const std::exception& e) {
-        return QString("<wrong exception type: %1>").arg(e.what());
-    }
-    return "<no exception>";
-}
-
-/// Expects expr to throw E with a message containing every one of the words.
-#define EXPECT_THROW_WITH(E, expr, ...)                                                            \
-    do {                                                                                           \
-        const QString msg_ = messageOf<E>([&] { expr; });                                          \
-        QVERIFY2(!msg_.startsWith('<'), qPrintable(#expr + QString(": ") + msg_));                 \
-        for (const QString& word_ : QStringList{__VA_ARGS__})                                      \
-            QVERIFY2(msg_.contains(word_, Qt::CaseInsensitive),                                    \
-                     qPrintable(QString("'%1' not in: %2").arg(word_, msg_)));                     \
-    } while (false)
-
-std::string readText(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-void writeText(const std::string& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-}
-
-/// The file names in dir, to check that nothing (no temporary) is left behind.
-QStringList entries(const QTemporaryDir& dir) {
-    return QDir(dir.path()).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot);
 }
 
 // ---- editing H5MD files by hand, to make the bad ones ------------------------------------------

@@ -4,11 +4,13 @@
 #include "Error.hpp"
 #include "generation/HexagonalCrystal.hpp"
 #include "generation/JammingGenerator.hpp"
-#include "protocols/QuasistaticProtocol.hpp"
-#include "protocols/StrainRun.hpp"
 #include "io/H5mdFile.hpp"
 #include "io/Hdf5Handles.hpp"
 #include "io/TrajectoryFile.hpp"
+#include "protocols/QuasistaticProtocol.hpp"
+#include "protocols/StrainRun.hpp"
+
+#include "FileChecks.hpp"
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -24,6 +26,12 @@
 
 using namespace jamscope;
 namespace fs = std::filesystem;
+
+using checks::digits;
+using checks::entries;
+using checks::messageOf;
+using checks::readText;
+using checks::writeText;
 
 namespace {
 
@@ -88,14 +96,6 @@ const RunResult<Real>& runOf(const QString& name) {
 }
 
 // ---- comparing -------------------------------------------------------------------------------
-
-template <class Real>
-std::string digits(Real x) {
-    char buf[64];
-    const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::general,
-                                 std::numeric_limits<Real>::max_digits10);
-    return std::string(buf, r.ptr);
-}
 
 /// Equal bit for bit: == and the same sign (two NaNs from the same computation count as equal).
 template <class Real>
@@ -173,44 +173,6 @@ QString difference(const Trajectory<Real>& t, const ProtocolSpec& spec,
         const QString diff_ = difference(t, spec, run);                                            \
         QVERIFY2(diff_.isEmpty(), qPrintable(diff_));                                              \
     } while (false)
-
-/// Runs f and returns the message of the E it throws; a different exception or none is reported
-/// as a message that the callers' checks reject.
-template <class E, class F>
-QString messageOf(F&& f) {
-    try {
-        f();
-    } catch (const E& e) {
-        return QString::fromStdString(e.what());
-    } catch (const std::exception& e) {
-        return QString("<wrong exception type: %1>").arg(e.what());
-    }
-    return "<no exception>";
-}
-
-/// Expects expr to throw E with a message containing every one of the words.
-#define EXPECT_THROW_WITH(E, expr, ...)                                                            \
-    do {                                                                                           \
-        const QString msg_ = messageOf<E>([&] { expr; });                                          \
-        QVERIFY2(!msg_.startsWith('<'), qPrintable(#expr + QString(": ") + msg_));                 \
-        for (const QString& word_ : QStringList{__VA_ARGS__})                                      \
-            QVERIFY2(msg_.contains(word_, Qt::CaseInsensitive),                                    \
-                     qPrintable(QString("'%1' not in: %2").arg(word_, msg_)));                     \
-    } while (false)
-
-std::string readText(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-void writeText(const std::string& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-}
-
-QStringList entries(const QTemporaryDir& dir) {
-    return QDir(dir.path()).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot);
-}
 
 // ---- the structure, with the HDF5 C API only ---------------------------------------------------
 
