@@ -1,4 +1,4 @@
-jamscope_add_test(test_io test_io.cpp FileChecks.hpp)
+jamscope_add_test(test_io test_io.cpp FileChecks.hpp Hdf5Editing.hpp)
 # test_io builds malformed HDF5 files by hand.
 target_include_directories(test_io PRIVATE ${HDF5_INCLUDE_DIRS})
 jamscope_add_test(test_minimizer test_minimizer.cpp)
@@ -13,7 +13,7 @@ jamscope_add_test(test_crystal test_crystal.cpp Fixtures.hpp)
 set_target_properties(test_crystal PROPERTIES AUTOMOC ON)
 jamscope_add_test(test_protocols test_protocols.cpp ProtocolFixtures.hpp)
 jamscope_add_test(test_events test_events.cpp ProtocolFixtures.hpp)
-jamscope_add_test(test_trajectory test_trajectory.cpp FileChecks.hpp)
+jamscope_add_test(test_trajectory test_trajectory.cpp FileChecks.hpp Hdf5Editing.hpp)
 # test_trajectory checks the file's structure and builds malformed files with the HDF5 C API.
 target_include_directories(test_trajectory PRIVATE ${HDF5_INCLUDE_DIRS})
 jamscope_add_test(test_frame_history test_frame_history.cpp)

@@ -10,6 +10,7 @@
 #include "io/PackingFile.hpp"
 
 #include "FileChecks.hpp"
+#include "Hdf5Editing.hpp"
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -31,6 +32,10 @@ using checks::entries;
 using checks::messageOf;
 using checks::readText;
 using checks::writeText;
+using hdf5edit::openForEditing;
+using hdf5edit::removeLink;
+using hdf5edit::replaceDataset;
+using hdf5edit::replaceParameter;
 
 namespace {
 
@@ -58,34 +63,6 @@ Packing<Real> fixture() {
     p.positions[4] -= Real(3) / Real(2) * p.box.Lx;
     p.validate();
     return p;
-}
-
-// ---- editing H5MD files by hand, to make the bad ones ------------------------------------------
-
-/// Opens an existing file for modification.
-hdf5::File openForEditing(const std::string& path) {
-    return hdf5::File(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), "open " + path);
-}
-
-void removeLink(const std::string& path, const std::string& name) {
-    const hdf5::File f = openForEditing(path);
-    hdf5::check(H5Ldelete(f, name.c_str(), H5P_DEFAULT), "delete " + name);
-}
-
-template <class Real>
-void replaceDataset(const std::string& path, const std::string& name, const std::vector<Real>& v,
-                    const std::vector<hsize_t>& dims) {
-    const hdf5::File f = openForEditing(path);
-    hdf5::check(H5Ldelete(f, name.c_str(), H5P_DEFAULT), "delete " + name);
-    hdf5::writeDataset<Real>(f, name, v.data(), dims);
-}
-
-template <class Real>
-void replaceParameter(const std::string& path, const std::string& name, Real value) {
-    const hdf5::File f = openForEditing(path);
-    const hdf5::Group g = hdf5::openGroup(f, "parameters");
-    hdf5::check(H5Adelete(g, name.c_str()), "delete " + name);
-    hdf5::writeScalarAttribute<Real>(g, name, value);
 }
 
 /// For its lifetime, limits the size of the files this process writes: writes beyond the limit

@@ -11,6 +11,7 @@
 #include "protocols/StrainRun.hpp"
 
 #include "FileChecks.hpp"
+#include "Hdf5Editing.hpp"
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -32,6 +33,10 @@ using checks::entries;
 using checks::messageOf;
 using checks::readText;
 using checks::writeText;
+using hdf5edit::openForEditing;
+using hdf5edit::removeLink;
+using hdf5edit::replaceDataset;
+using hdf5edit::replaceParameter;
 
 namespace {
 
@@ -305,33 +310,6 @@ QString structureProblem(const std::string& path, hsize_t F, hsize_t N, hid_t re
         if (step[k] != static_cast<int>(k))
             return QString("step[%1] = %2").arg(k).arg(step[k]);
     return {};
-}
-
-// ---- editing files by hand, to make the bad ones ---------------------------------------------
-
-hdf5::File openForEditing(const std::string& path) {
-    return hdf5::File(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), "open " + path);
-}
-
-void removeLink(const std::string& path, const std::string& name) {
-    const hdf5::File f = openForEditing(path);
-    hdf5::check(H5Ldelete(f, name.c_str(), H5P_DEFAULT), "delete " + name);
-}
-
-template <class T>
-void replaceDataset(const std::string& path, const std::string& name, const std::vector<T>& v,
-                    const std::vector<hsize_t>& dims) {
-    const hdf5::File f = openForEditing(path);
-    hdf5::check(H5Ldelete(f, name.c_str(), H5P_DEFAULT), "delete " + name);
-    hdf5::writeDataset<T>(f, name, v.data(), dims);
-}
-
-void replaceStringParameter(const std::string& path, const std::string& name,
-                            const std::string& value) {
-    const hdf5::File f = openForEditing(path);
-    const hdf5::Group g = hdf5::openGroup(f, "parameters");
-    hdf5::check(H5Adelete(g, name.c_str()), "delete " + name);
-    hdf5::writeStringAttribute(g, name, value);
 }
 
 } // namespace
@@ -704,20 +682,21 @@ private slots:
 
         // Parameters nobody knows, or that contradict each other.
         writeSample();
-        replaceStringParameter(file("t.h5"), "protocol", "twist");
+        replaceParameter<std::string>(file("t.h5"), "protocol", "twist");
         EXPECT_THROW_WITH(BadInput, readTrajectory<double>(file("t.h5")), "parameters/protocol",
                           "twist");
         writeSample();
-        replaceStringParameter(file("t.h5"), "ensemble", "volume");
+        replaceParameter<std::string>(file("t.h5"), "ensemble", "volume");
         EXPECT_THROW_WITH(BadInput, readTrajectory<double>(file("t.h5")), "parameters/ensemble");
         writeSample();
-        replaceStringParameter(file("t.h5"), "strain_name", "gamma");
+        replaceParameter<std::string>(file("t.h5"), "strain_name", "gamma");
         EXPECT_THROW_WITH(BadInput, readTrajectory<double>(file("t.h5")), "strain_name", "eta");
         writeSample();
-        replaceStringParameter(file("t.h5"), "precision", "quad");
+        replaceParameter<std::string>(file("t.h5"), "precision", "quad");
         EXPECT_THROW_WITH(BadInput, trajectoryPrecision(file("t.h5")), "precision", "quad");
         writeSample();
-        replaceStringParameter(file("t.h5"), "ensemble", "pressure"); // with target_pressure 0
+        replaceParameter<std::string>(file("t.h5"), "ensemble",
+                                      "pressure"); // with target_pressure 0
         EXPECT_THROW_WITH(BadInput, readTrajectory<double>(file("t.h5")), "pressure");
     }
 
