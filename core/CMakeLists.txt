@@ -16,6 +16,12 @@ add_library(jamscope_core STATIC
   io/LammpsDumpFile.cpp
   io/ObservableFields.cpp
   io/LandscapeFile.cpp
+  io/LandscapeFileCells.cpp
+  io/LandscapeFileChanges.cpp
+  io/LandscapeFileFamilies.cpp
+  io/LandscapeFileGrid.cpp
+  io/LandscapeFileLines.cpp
+  io/LandscapeFileTables.cpp
   io/PackingFile.cpp
   io/PvdFile.cpp
   io/ScratchFile.cpp

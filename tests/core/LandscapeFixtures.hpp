@@ -54,6 +54,14 @@ inline const jamscope::LandscapeAnalysis& analysis() {
     return a;
 }
 
+/// The short names the landscape tests use for the shared landscape and its analysis.
+inline const jamscope::Landscape<Real>& ls() {
+    return landscape();
+}
+inline const jamscope::LandscapeAnalysis& an() {
+    return analysis();
+}
+
 /// Equal values, bit for bit (two NaNs are equal: an unstable state has no modulus).
 inline bool sameChange(const jamscope::ContactChange& a, const jamscope::ContactChange& b) {
     return a.strain == b.strain && a.bracketLow == b.bracketLow && a.bracketHigh == b.bracketHigh &&

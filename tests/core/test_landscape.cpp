@@ -17,16 +17,11 @@
 #include <set>
 
 using namespace jamscope;
+using landscapeFixtures::an;
+using landscapeFixtures::ls;
 using landscapeFixtures::Real;
 
 namespace {
-
-const Landscape<Real>& ls() {
-    return landscapeFixtures::landscape();
-}
-const LandscapeAnalysis& an() {
-    return landscapeFixtures::analysis();
-}
 
 /// The strain run at fixed phi from packing p to strain q; the state reached and the changes.
 RunResult<Real> strainTo(const Packing<Real>& p, double q, QuasistaticProtocol<Real>*& out) {

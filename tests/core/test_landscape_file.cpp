@@ -11,16 +11,11 @@
 #include <hdf5.h>
 
 using namespace jamscope;
+using landscapeFixtures::an;
+using landscapeFixtures::ls;
 using landscapeFixtures::Real;
 
 namespace {
-
-const Landscape<Real>& ls() {
-    return landscapeFixtures::landscape();
-}
-const LandscapeAnalysis& an() {
-    return landscapeFixtures::analysis();
-}
 
 bool samePacking(const Packing<Real>& a, const Packing<Real>& b) {
     return a.box == b.box && a.eta == b.eta && a.alpha == b.alpha &&
@@ -178,6 +173,32 @@ private slots:
         QVERIFY(landscapePrecision(path("good.h5")) == Precision::Double);
         // The source packing is a valid H5MD particles group of its own.
         QVERIFY(an().networks.size() >= 5);
+    }
+
+    // A file written by an earlier build (main at 614bb7b, before the file code was split by
+    // section) reads back and writes again to the same bytes: the format has not changed. It is
+    // `jamscope-cli landscape resources/landscapes/gamma-phi.xyz --kind shear --strain
+    // 0.004:0.016:4e-3 --phi 0.812:0.828:2e-3 --below 0.79 --threads 1`: 4 x 9 cells with
+    // unjammed cells, point and jump boundaries, seam crossings and events in every table.
+    void fileOfAnEarlierBuildReadsBackBitForBit() {
+        const std::string earlier = JAMSCOPE_TEST_DATA "/landscape-614bb7b.h5";
+        const LandscapeFileContents<Real> f = readLandscape<Real>(earlier);
+        QCOMPARE(f.analysis.columns, 4);
+        QCOMPARE(f.analysis.rows, 9);
+        QCOMPARE(f.landscape.finishedColumns(), 4);
+        QCOMPARE(f.landscape.finishedSeams(), 3);
+        QCOMPARE(f.analysis.families.size(), std::size_t(6));
+        QCOMPARE(f.analysis.lines.size(), std::size_t(12));
+        std::size_t events = 0, crossings = 0;
+        for (const auto& c : f.landscape.columns)
+            events += c.events.size();
+        for (const auto& s : f.landscape.seams)
+            crossings += s.crossings.size();
+        QCOMPARE(events, std::size_t(19));
+        QVERIFY(crossings > 0 && !f.analysis.boundaries.empty());
+        writeLandscape(path("earlier-again.h5"), f.landscape, f.analysis);
+        QVERIFY(landscapeFixtures::bytes(path("earlier-again.h5")) ==
+                landscapeFixtures::bytes(earlier));
     }
 
     // A partial landscape (cancelled) round-trips too, with its unfinished columns and seams.
