@@ -50,7 +50,8 @@ struct Window {
 struct Timed {
     Landscape<Real> landscape;
     double seconds = 0, cpuSeconds = 0;
-    double load = 0; ///< the 1-minute load average just before the run
+    double chainSeconds = 0; ///< wall time of the chain (prepareLandscape), serial
+    double load = 0;         ///< the 1-minute load average just before the run
     long minimizations = 0;
 };
 
@@ -73,6 +74,7 @@ Timed compute(const LandscapeSpec& spec, const Packing<Real>& source, int thread
     const double cpu0 = cpuTime();
     const auto t0 = std::chrono::steady_clock::now();
     t.landscape = prepareLandscape(spec, source);
+    t.chainSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ComputeSettings<Real> settings;
     settings.threads = threads;
     computeLandscape(t.landscape, settings);
@@ -231,8 +233,8 @@ WindowRun windowRun(const Window& w) {
 void threadTable(const std::vector<Window>& ws, int repeat) {
     std::printf(
         "| preset | window (strain x phi) | cells | run | threads | load before | wall (s) | "
-        "CPU (s) | CPU / wall | same file as 1 thread |\n"
-        "|---|---|---|---|---|---|---|---|---|---|\n");
+        "CPU (s) | CPU / wall | chain, serial (s) | same file as 1 thread |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const Window& w : ws) {
         const auto [spec, source] = windowRun(w);
         for (int r = 0; r < repeat; ++r) {
@@ -240,10 +242,12 @@ void threadTable(const std::vector<Window>& ws, int repeat) {
             const Timed two = compute(spec, source, 2);
             const bool same = sameFile(one.landscape, two.landscape);
             for (const Timed* t : {&one, &two})
-                std::printf("| %s | %s x %s | %ld | %d | %d | %.1f | %.2f | %.2f | %.2f | %s |\n",
-                            w.preset.c_str(), w.strain.c_str(), w.phi.c_str(), spec.cellCount(),
-                            r + 1, t == &one ? 1 : 2, t->load, t->seconds, t->cpuSeconds,
-                            t->cpuSeconds / t->seconds, t == &one ? "" : (same ? "yes" : "NO"));
+                std::printf(
+                    "| %s | %s x %s | %ld | %d | %d | %.1f | %.2f | %.2f | %.2f | %.2f | %s |\n",
+                    w.preset.c_str(), w.strain.c_str(), w.phi.c_str(), spec.cellCount(), r + 1,
+                    t == &one ? 1 : 2, t->load, t->seconds, t->cpuSeconds,
+                    t->cpuSeconds / t->seconds, t->chainSeconds,
+                    t == &one ? "" : (same ? "yes" : "NO"));
             std::fflush(stdout);
         }
     }
