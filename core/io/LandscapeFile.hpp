@@ -2,7 +2,10 @@
 // A phi-strain landscape (core/landscape) as one HDF5 file following H5MD 1.1 conventions: the
 // run's parameters, the source packing, the column starts, every cell's fields and minimized state,
 // the located changes, the networks, and the analysis (families, boundaries, lines, merges).
-// Written by `jamscope-cli landscape`; read back bit for bit.
+// Written by `jamscope-cli landscape`; read back bit for bit. Each section below is written and
+// read in its own file: io/LandscapeFileGrid (parameters, source, columns), LandscapeFileCells
+// (cells, networks), LandscapeFileChanges (events, seams), LandscapeFileFamilies and
+// LandscapeFileLines (boundaries, lines, merges), with the dataset checks of LandscapeFileTables.
 //
 // C columns (strain values), R rows (phi values), N disks; a cell is [column][row]. Reals are
 // stored with the native type of the precision they were computed in (H5T_NATIVE_DOUBLE or
