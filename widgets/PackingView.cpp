@@ -341,8 +341,7 @@ QString PackingView::describeDisk(int i) const {
                     .arg(f.y[i], 0, 'g', 6);
     if (i < int(f.contactNumber.size()))
         s += QString(", %1 contacts").arg(f.contactNumber[i]);
-    if (i < int(f.diskPressure.size()))
-        s += QString(", pressure %1").arg(f.diskPressure[i], 0, 'g', 4);
+    s += QString(", pressure %1").arg(diskPressureOf(f, i), 0, 'g', 4);
     if (rattler)
         s += ", rattler";
     return s;

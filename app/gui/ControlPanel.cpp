@@ -96,7 +96,8 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
     contacts_->setToolTip(tr("The contact network, each contact as wide as its force"));
     contacts_->setChecked(true);
     motion_ = new QCheckBox(tr("dr/dq"), view);
-    motion_->setToolTip(tr("The motion field dr/dq as arrows (computed only while shown)"));
+    motion_->setToolTip(
+        tr("The motion field dr/dq as arrows (kept in the frames only while shown)"));
     motion_->setChecked(true);
     images_ = new QCheckBox(tr("images"), view);
     images_->setToolTip(tr("The periodic images of the disks and contacts around the cell"));
@@ -136,8 +137,10 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
     });
     connect(adaptive_, &QCheckBox::toggled, this, changed);
     connect(precision_, &QComboBox::currentIndexChanged, this, changed);
-    // The motion field costs a solve per state: hiding it stops the engine computing it.
+    // What the view shows goes to the engine too: its frames carry only that (the motion field,
+    // the per-disk pressure).
     connect(motion_, &QCheckBox::toggled, this, changed);
+    connect(coloring_, &QComboBox::currentIndexChanged, this, changed);
     const auto display = [this] { emit displayChanged(); };
     connect(coloring_, &QComboBox::currentIndexChanged, this, display);
     connect(contacts_, &QCheckBox::toggled, this, display);
@@ -192,6 +195,7 @@ ControlChoices ControlPanel::choices() const {
     c.adaptive = adaptive_->isChecked();
     c.stopAt = stopAt_->text().trimmed().isEmpty() ? std::nan("") : parsed(stopAt_->text());
     c.motion = motion_->isChecked();
+    c.diskPressure = coloring() == DiskColoring::Pressure;
     c.precision = Precision(precision_->currentData().toInt());
     return c;
 }

@@ -22,7 +22,8 @@ void ControlChoices::applyTo(SessionSettings& s) const {
     s.step = step;
     s.adaptive = adaptive;
     s.stopAt = stopAt;
-    s.motion = motion;
+    s.content.motion = motion;
+    s.content.diskPressure = diskPressure;
     s.precision = precision;
 }
 
@@ -245,7 +246,9 @@ void EngineWorker::generate(const GenerateRequest& request) {
 }
 
 void EngineWorker::configure(const SessionSettings& settings) {
-    apply(settings);
+    SessionSettings s = settings;
+    s.content = settings_.content;
+    apply(s);
 }
 
 void EngineWorker::choose(const ControlChoices& choices) {
@@ -264,9 +267,11 @@ void EngineWorker::apply(const SessionSettings& settings) {
                       QStringLiteral("Precision: %1")
                           .arg(QString::fromStdString(toString(settings_.precision))));
             } else if (session_) {
-                const long before = session_->index();
+                // A new frame (a new state, or the current one built again with what the scene
+                // shows now) replaces the history's at its index.
+                const FramePtr before = session_->current();
                 const FramePtr f = session_->configure(settings_);
-                publish(f, f->index != before);
+                publish(f, f != before);
             }
         } catch (...) {
             settings_ = previous;
@@ -388,7 +393,11 @@ void EngineWorker::saveSession(const QString& path) {
 
 void EngineWorker::startSession(const Packing<long double>& packing,
                                 const SessionSettings& settings, const QString& title) {
-    guarded("Open the state", [&] { startWith(packing, settings, title); });
+    guarded("Open the state", [&] {
+        SessionSettings s = settings;
+        s.content = settings_.content;
+        startWith(packing, s, title);
+    });
 }
 
 void EngineWorker::withState(const std::function<void(const Packing<long double>&)>& f) {

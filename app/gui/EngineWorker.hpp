@@ -40,7 +40,10 @@ struct ControlChoices {
     double step = 1e-4;
     bool adaptive = false;
     double stopAt = std::numeric_limits<double>::quiet_NaN(); ///< where a Run stops (NaN: none)
+    /// What the scene shows (the arrows of dr/dq, disks coloured by their pressure): the frames
+    /// carry only that (FrameContent).
     bool motion = true;
+    bool diskPressure = true;
     Precision precision = Precision::LongDouble;
     /// Into these settings: isotropic compression is at fixed phi, and the tolerance is the
     /// paper's for the ensemble (paperTolerance).
@@ -85,8 +88,9 @@ public:
 
     // Engine-thread commands that Engine queues (not slots: their arguments are no metatypes).
     /// Starts a session on this packing with these settings as they are (a landscape cell: its
-    /// exact minimized state, stepped with the landscape's protocol at fixed phi). The session
-    /// before stays, with its settings, if the packing is refused.
+    /// exact minimized state, stepped with the landscape's protocol at fixed phi), what the
+    /// frames carry kept from the scene. The session before stays, with its settings, if the
+    /// packing is refused.
     void startSession(const jamscope::Packing<long double>& packing,
                       const jamscope::SessionSettings& settings, const QString& title);
     /// Calls f with the current state (nothing without a session), in the engine thread.
@@ -97,7 +101,8 @@ public slots:
     void loadPreset(const QString& name);
     void generate(const jamscope::GenerateRequest& request);
     /// Replaces the session settings as a whole (a change of precision restarts the session
-    /// from the current state).
+    /// from the current state), except what the frames carry: that is the scene's, set by the
+    /// control panel's choices (choose).
     void configure(const jamscope::SessionSettings& settings);
     /// Merges the control panel's choices into the session settings.
     void choose(const jamscope::ControlChoices& choices);

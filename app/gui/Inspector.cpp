@@ -101,7 +101,7 @@ QString Inspector::diskText(int i) const {
         .arg(f.contactNumber[i])
         .arg(touching.join(", "))
         .arg(forces, 0, 'g', 6)
-        .arg(f.diskPressure[i], 0, 'g', 6);
+        .arg(diskPressureOf(f, i), 0, 'g', 6);
 }
 
 QString Inspector::contactText(const FrameContact& c) const {

@@ -149,7 +149,8 @@ void pointData(std::string& out, const Frame& f, const Geometry& g) {
     perPoint("Float64", "radius", [&](int d) { return f.diameter[d] / 2; });
     perPoint("Float64", "diameter", [&](int d) { return f.diameter[d]; });
     perPoint("Float64", "delta", [&](int d) { return f.delta[d]; });
-    perPoint("Float64", "pressure", [&](int d) { return f.diskPressure[d]; });
+    const std::vector<double> pressure = diskPressures(f); // the frame's, or from its contacts
+    perPoint("Float64", "pressure", [&](int d) { return pressure[d]; });
     perPoint("Int32", "contact_number", [&](int d) { return f.contactNumber[d]; });
     perPoint("UInt8", "rattler", [&](int d) { return int(f.rattler[d] != 0); });
     perPoint("Int32", "disk", [&](int d) { return d; });

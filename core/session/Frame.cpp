@@ -1,5 +1,6 @@
 #include "session/Frame.hpp"
 #include "packing/Interaction.hpp"
+#include <cmath>
 
 namespace jamscope {
 
@@ -33,10 +34,17 @@ std::size_t frameBytes(const Frame& f) {
 
 namespace {
 
+/// Twice the area of a disk of diameter d: the virial share w of a contact is divided by it so
+/// that a disk's pressures sum to -(1/2a_i) sum_j f_ij . r_ij.
+double diskArea(double d) {
+    const double pi = 3.14159265358979323846;
+    return 2 * pi * d * d / 4;
+}
+
 template <class Real>
 Frame frameOf(const QuasistaticProtocol<Real>& protocol, const Packing<Real>& p,
               const std::vector<Contact<Real>>& contacts, const StateRecord<Real>& r, long index,
-              bool withMotion) {
+              const FrameContent& content) {
     Frame f;
     f.index = index;
     f.protocol = protocol.spec().protocol;
@@ -57,7 +65,8 @@ Frame frameOf(const QuasistaticProtocol<Real>& protocol, const Packing<Real>& p,
     f.delta.resize(n);
     f.rattler.assign(r.rattler.begin(), r.rattler.end());
     f.contactNumber.assign(n, 0);
-    f.diskPressure.assign(n, 0.0);
+    if (content.diskPressure)
+        f.diskPressure.assign(n, 0.0);
     for (int i = 0; i < n; ++i) {
         f.x[i] = double(p.positions[2 * i]);
         f.y[i] = double(p.positions[2 * i + 1]);
@@ -66,7 +75,6 @@ Frame frameOf(const QuasistaticProtocol<Real>& protocol, const Packing<Real>& p,
     }
     const PowerLawRepulsion<Real> v(p.alpha);
     f.contacts.reserve(contacts.size());
-    const double pi = 3.14159265358979323846;
     for (const auto& c : contacts) {
         FrameContact fc;
         fc.i = c.pair.i;
@@ -83,13 +91,15 @@ Frame frameOf(const QuasistaticProtocol<Real>& protocol, const Packing<Real>& p,
         fc.backbone = !r.rattler[c.pair.i] && !r.rattler[c.pair.j];
         ++f.contactNumber[c.pair.i];
         ++f.contactNumber[c.pair.j];
-        // Each disk's share of the virial, over its own area.
-        const double w = double(force * c.r) / 2;
-        f.diskPressure[c.pair.i] += w / (2 * pi * f.diameter[c.pair.i] * f.diameter[c.pair.i] / 4);
-        f.diskPressure[c.pair.j] += w / (2 * pi * f.diameter[c.pair.j] * f.diameter[c.pair.j] / 4);
+        if (content.diskPressure) {
+            // Each disk's share of the virial, over its own area.
+            const double w = double(force * c.r) / 2;
+            f.diskPressure[c.pair.i] += w / diskArea(f.diameter[c.pair.i]);
+            f.diskPressure[c.pair.j] += w / diskArea(f.diameter[c.pair.j]);
+        }
         f.contacts.push_back(fc);
     }
-    if (withMotion && r.motion.size() == 2 * n) {
+    if (content.motion && r.motion.size() == 2 * n) {
         f.motionX.resize(n);
         f.motionY.resize(n);
         for (int i = 0; i < n; ++i) {
@@ -121,29 +131,51 @@ Frame frameOf(const QuasistaticProtocol<Real>& protocol, const Packing<Real>& p,
 
 template <class Real>
 Frame makeFrame(const QuasistaticProtocol<Real>& protocol, const Packing<Real>& p,
-                const StateRecord<Real>& r, long index, bool withMotion) {
+                const StateRecord<Real>& r, long index, const FrameContent& content) {
     // The contacts its minimization found, if the protocol still has them (the usual case: the
     // frame of the state just reached); else a search.
     if (const auto known = protocol.knownResponse(p))
-        return frameOf(protocol, p, known->network().contacts(), r, index, withMotion);
+        return frameOf(protocol, p, known->network().contacts(), r, index, content);
     return frameOf(protocol, p, contactsAmong(p, findPairs(p, Real(0.05) * p.meanDiameter)), r,
-                   index, withMotion);
+                   index, content);
 }
 
 template <class Real>
 Frame makeFrame(const QuasistaticProtocol<Real>& protocol, const StateObservation<Real>& o,
-                const StateRecord<Real>& r, long index, bool withMotion) {
-    return frameOf(protocol, o.packing(), o.network().contacts(), r, index, withMotion);
+                const StateRecord<Real>& r, long index, const FrameContent& content) {
+    return frameOf(protocol, o.packing(), o.network().contacts(), r, index, content);
 }
 
 template Frame makeFrame(const QuasistaticProtocol<double>&, const Packing<double>&,
-                         const StateRecord<double>&, long, bool);
+                         const StateRecord<double>&, long, const FrameContent&);
 template Frame makeFrame(const QuasistaticProtocol<long double>&, const Packing<long double>&,
-                         const StateRecord<long double>&, long, bool);
+                         const StateRecord<long double>&, long, const FrameContent&);
 template Frame makeFrame(const QuasistaticProtocol<double>&, const StateObservation<double>&,
-                         const StateRecord<double>&, long, bool);
+                         const StateRecord<double>&, long, const FrameContent&);
 template Frame makeFrame(const QuasistaticProtocol<long double>&,
                          const StateObservation<long double>&, const StateRecord<long double>&,
-                         long, bool);
+                         long, const FrameContent&);
+
+std::vector<double> diskPressures(const Frame& f) {
+    if (f.diskPressure.size() == f.x.size())
+        return f.diskPressure;
+    std::vector<double> out(f.x.size(), 0.0);
+    for (const FrameContact& c : f.contacts) {
+        const double w = c.force * std::hypot(c.dx, c.dy) / 2;
+        out[c.i] += w / diskArea(f.diameter[c.i]);
+        out[c.j] += w / diskArea(f.diameter[c.j]);
+    }
+    return out;
+}
+
+double diskPressureOf(const Frame& f, int i) {
+    if (f.diskPressure.size() == f.x.size())
+        return f.diskPressure[i];
+    double sum = 0; // summed as diskPressures does, contact by contact
+    for (const FrameContact& c : f.contacts)
+        if (c.i == i || c.j == i)
+            sum += c.force * std::hypot(c.dx, c.dy) / 2 / diskArea(f.diameter[i]);
+    return sum;
+}
 
 } // namespace jamscope

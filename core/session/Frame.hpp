@@ -4,6 +4,7 @@
 // for drawing, the engine keeps its own precision. Built by the engine thread, shared read-only.
 #include "protocols/ContactChange.hpp"
 #include "protocols/QuasistaticProtocol.hpp"
+#include "session/FrameContent.hpp"
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -34,7 +35,9 @@ struct Frame {
     std::vector<double> x, y, diameter, delta;
     std::vector<char> rattler;
     std::vector<int> contactNumber;
-    std::vector<double> diskPressure; ///< per-disk virial pressure -(1/2a_i) sum_j f_ij . r_ij
+    /// Per-disk virial pressure -(1/2a_i) sum_j f_ij . r_ij (empty when not asked for: see
+    /// diskPressures).
+    std::vector<double> diskPressure;
     std::vector<FrameContact> contacts;
     std::vector<double> motionX, motionY; ///< dr/dq per disk (empty when not computed)
 
@@ -60,14 +63,26 @@ using FramePtr = std::shared_ptr<const Frame>;
 /// block. Allocator overhead (about 16 bytes per allocation) is left out.
 std::size_t frameBytes(const Frame& frame);
 
-/// Builds the frame of a minimized state. The motion field is copied only if withMotion is set
-/// (what is hidden is not computed, nor copied).
+/// Builds the frame of a minimized state, with what `content` asks for (what is hidden is neither
+/// computed nor copied).
 template <class Real>
 Frame makeFrame(const QuasistaticProtocol<Real>& protocol, const Packing<Real>& state,
-                const StateRecord<Real>& record, long index, bool withMotion);
+                const StateRecord<Real>& record, long index, const FrameContent& content);
 /// The same from the state's observation (its contacts as found once).
 template <class Real>
 Frame makeFrame(const QuasistaticProtocol<Real>& protocol, const StateObservation<Real>& state,
-                const StateRecord<Real>& record, long index, bool withMotion);
+                const StateRecord<Real>& record, long index, const FrameContent& content);
+/// The same with the per-disk pressure, and the motion field only if withMotion is set.
+template <class Real, class State>
+Frame makeFrame(const QuasistaticProtocol<Real>& protocol, const State& state,
+                const StateRecord<Real>& record, long index, bool withMotion) {
+    return makeFrame(protocol, state, record, index, FrameContent{withMotion, true});
+}
+
+/// The per-disk pressure of a frame: its own if it carries it, else found from its contacts (each
+/// contact's virial f r / 2 shared between its two disks, over each disk's area pi a_i^2).
+std::vector<double> diskPressures(const Frame& frame);
+/// The same for disk i alone.
+double diskPressureOf(const Frame& frame, int i);
 
 } // namespace jamscope

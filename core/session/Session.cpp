@@ -50,8 +50,8 @@ public:
         if (rebuild) {
             protocol_ = QuasistaticProtocol<Real>(protocol_.state(), s.spec);
             push(protocol_.state(), protocol_.record(), {});
-        } else if (s.motion && frame_->motionX.empty()) {
-            // The motion field was hidden: compute it for the current frame now.
+        } else if (!frameContent_.covers(s.content)) {
+            // A part the scene hid is shown again: the current frame is built again with it.
             rebuildFrame();
         }
         return current();
@@ -152,7 +152,8 @@ private:
 
     void rebuildFrame() {
         const Entry& e = history_.back();
-        Frame f = makeFrame(protocol_, e.state, e.record, e.index, settings_.motion);
+        Frame f = makeFrame(protocol_, e.state, e.record, e.index, settings_.content);
+        frameContent_ = settings_.content;
         f.events = e.events;
         frame_ = std::make_shared<const Frame>(std::move(f));
     }
@@ -169,6 +170,7 @@ private:
     std::deque<Entry> history_;
     std::size_t bytes_ = 0;
     FramePtr frame_;
+    FrameContent frameContent_; ///< what frame_ was built with
 };
 
 } // namespace

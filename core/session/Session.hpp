@@ -21,7 +21,7 @@ struct SessionSettings {
     double step = 1e-4;   ///< magnitude of one step
     double direction = 1; ///< +1 or -1 (reverse flips it)
     bool adaptive = false;
-    bool motion = true; ///< compute and copy the motion field into frames
+    FrameContent content; ///< what the frames carry: what the scene shows
     double refine = 1e-9;
     /// Where a Run stops when it lies ahead in the current direction (NaN: nowhere); a preset's
     /// end strain.

@@ -42,3 +42,4 @@ jamscope_add_test(test_hostile_input test_hostile_input.cpp)
 set_target_properties(test_hostile_input PROPERTIES AUTOMOC ON)
 target_compile_definitions(test_hostile_input PRIVATE
   JAMSCOPE_FUZZ_CORPUS="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")
+jamscope_add_test(test_frame_content test_frame_content.cpp ProtocolFixtures.hpp)

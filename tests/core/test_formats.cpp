@@ -268,7 +268,7 @@ private slots:
         SessionSettings settings;
         settings.spec = fixtures::spec(Protocol::Shear, Ensemble::FixedPhi);
         settings.step = 1e-3;
-        settings.motion = false;
+        settings.content.motion = false;
         settings.precision = Precision::LongDouble;
         auto session = Session::create(fixtures::jammed(1e-3), settings);
         QVERIFY(session->advance(0.003, nullptr, {}).empty());

@@ -113,6 +113,13 @@ ColorScale scaleOf(const Frame& f, DiskColoring coloring) {
 } // namespace
 
 ColorScale colorDisks(const Frame& f, DiskColoring coloring, std::vector<Rgb>& fills) {
+    if (coloring == DiskColoring::Pressure && f.diskPressure.size() != f.x.size()) {
+        // A frame made while the disks were not coloured by pressure (a past one on the
+        // timeline): its pressures from its contact forces.
+        Frame withPressure = f;
+        withPressure.diskPressure = diskPressures(f);
+        return colorDisks(withPressure, coloring, fills);
+    }
     const ColorScale s = scaleOf(f, coloring);
     const int n = f.size();
     fills.resize(n);
