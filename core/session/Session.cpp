@@ -47,6 +47,7 @@ public:
                              s.spec.ensemble != settings_.spec.ensemble ||
                              s.spec.targetPressure != settings_.spec.targetPressure;
         settings_ = s;
+        protocolStale_ = true; // its spec may differ from the new one in more than the cancel flag
         if (rebuild) {
             protocol_ = QuasistaticProtocol<Real>(protocol_.state(), s.spec);
             push(protocol_.state(), protocol_.record(), {});
@@ -65,9 +66,15 @@ public:
         run.adaptive = settings_.adaptive;
         run.refine = settings_.refine;
         run.cancel = cancel;
-        SessionSettings s = settings_;
-        s.spec.minimizer.cancel = cancel;
-        protocol_ = QuasistaticProtocol<Real>(protocol_.state(), protocol_.record(), s.spec);
+        // The protocol is kept from one advance to the next (a Step at a time is one advance),
+        // and with it what it reuses (the last factorizations, the neighbour list): it is made
+        // again only for new settings or another cancel flag.
+        if (protocolStale_ || protocol_.spec().minimizer.cancel != cancel) {
+            protocolStale_ = false;
+            SessionSettings s = settings_;
+            s.spec.minimizer.cancel = cancel;
+            protocol_ = QuasistaticProtocol<Real>(protocol_.state(), protocol_.record(), s.spec);
+        }
         std::vector<ContactChange> pending;
         RunCallbacks<Real> cb;
         cb.keepStates = false; // history_ keeps them, within its budget
@@ -171,6 +178,7 @@ private:
     std::size_t bytes_ = 0;
     FramePtr frame_;
     FrameContent frameContent_; ///< what frame_ was built with
+    bool protocolStale_ = true; ///< protocol_ was made before the last configure()
 };
 
 } // namespace
