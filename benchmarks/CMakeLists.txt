@@ -23,3 +23,8 @@ endif()
 # the located lines against a grid twice as fine (docs/benchmarks.md).
 add_executable(jamscope-bench-landscape bench_landscape.cpp)
 target_link_libraries(jamscope-bench-landscape PRIVATE jamscope_core)
+
+# jamscope-bench-scaling: time per force call, Newton step, state and located event, and peak
+# memory, at one N per process; benchmarks/scaling.py runs it over N and fits the exponents.
+add_executable(jamscope-bench-scaling bench_scaling.cpp)
+target_link_libraries(jamscope-bench-scaling PRIVATE jamscope_core)
