@@ -23,7 +23,9 @@
 //           has --events changes and 8 steps without any
 // Peak memory: VmHWM of /proc/self/status (and getrusage's ru_maxrss) when the process ends.
 //
-// Usage: jamscope-bench-scaling N [--repeat R] [--events E] [--only
+// --tiled: the packing is the 2 x 2 tiling of the N/4 one (for the force call, the Newton step and
+// the response at a size whose generation takes too long).
+// Usage: jamscope-bench-scaling N [--tiled] [--repeat R] [--events E] [--only
 // force,newton,respond,state,event]
 //        jamscope-bench-scaling N --generate      (make and keep the packing, measure nothing)
 // JAMSCOPE_BENCH_FIXTURES=DIR keeps the generated packings (Fixtures.hpp); without it every
@@ -190,6 +192,26 @@ RunStats steppedRun(const Packing<Real>& p, int wantedEvents, int wantedStates) 
     return out;
 }
 
+/// The 2 x 2 tiling of a packing in an unsheared box: the same contacts and forces four times,
+/// in force balance, for a size whose generation takes too long (not for states and events,
+/// whose changes it would repeat four times).
+Packing<Real> tiled(const Packing<Real>& p) {
+    Packing<Real> q = p;
+    const int n = p.size();
+    q.box.Lx = 2 * p.box.Lx;
+    q.box.Ly = 2 * p.box.Ly;
+    q.positions.resize(8 * n);
+    q.delta.resize(4 * n);
+    for (int t = 0; t < 4; ++t)
+        for (int i = 0; i < n; ++i) {
+            q.positions[2 * (t * n + i)] = p.positions[2 * i] + (t % 2) * p.box.Lx;
+            q.positions[2 * (t * n + i) + 1] = p.positions[2 * i + 1] + (t / 2) * p.box.Ly;
+            q.delta[t * n + i] = p.delta[i];
+        }
+    q.validate();
+    return q;
+}
+
 long statusKb(const char* key) {
     std::ifstream in("/proc/self/status");
     std::string line;
@@ -217,8 +239,9 @@ std::set<std::string> parts(const std::string& list) {
 }
 
 int usage() {
-    std::fprintf(stderr, "usage: jamscope-bench-scaling N [--generate] [--repeat R] [--events E] "
-                         "[--only force,newton,respond,state,event]\n");
+    std::fprintf(stderr,
+                 "usage: jamscope-bench-scaling N [--generate] [--tiled] [--repeat R] [--events E] "
+                 "[--only force,newton,respond,state,event]\n");
     return 2;
 }
 
@@ -231,12 +254,14 @@ int main(int argc, char** argv) {
     if (n < 2 || n > 1000000)
         return usage();
     int repeat = 5, wanted = 4;
-    bool generateOnly = false;
+    bool generateOnly = false, tile = false;
     std::set<std::string> only = parts("force,newton,respond,state,event");
     for (int k = 2; k < argc; ++k) {
         const std::string a = argv[k];
         if (a == "--generate")
             generateOnly = true;
+        else if (a == "--tiled")
+            tile = true;
         else if (a == "--repeat" && k + 1 < argc)
             repeat = std::max(1, std::atoi(argv[++k]));
         else if (a == "--events" && k + 1 < argc)
@@ -246,14 +271,16 @@ int main(int argc, char** argv) {
         else
             return usage();
     }
+    if (tile && (n % 4 != 0 || bench::jammed<double>(n / 4).box.gamma != 0))
+        return usage();
     if (generateOnly) {
-        bench::jammed<double>(n);
+        bench::jammed<double>(tile ? n / 4 : n);
         return 0;
     }
-    const Packing<Real>& p = bench::jammed<Real>(n);
+    const Packing<Real> p = tile ? tiled(bench::jammed<Real>(n / 4)) : bench::jammed<Real>(n);
     std::ostringstream out;
     out.precision(6);
-    out << "{\"n\": " << n << ", \"precision\": \"long double\"";
+    out << "{\"n\": " << n << ", \"precision\": \"long double\", \"tiled\": " << tile;
     if (only.count("force"))
         out << ", " << json("force", forceCall(p, repeat));
     if (only.count("newton"))

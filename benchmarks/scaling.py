@@ -7,9 +7,11 @@ Prints a Markdown table of the CPU time per force call, per Newton step, per qua
 per located event, and the peak memory, with the exponents of a least-squares fit of log t
 against log N, and writes the plot as an SVG (no plotting library needed).
 
-    python3 benchmarks/scaling.py --bin build/bin --svg docs/scaling.svg
+    python3 benchmarks/scaling.py --bin build/bin --png docs/scaling.png
 
-Sizes in --cheap (default 16384) measure only the force call and the Newton step. The load
+Sizes in --cheap (default 16384) measure only the force call, the Newton step and the response;
+sizes in --tile (default 16384) are the 2 x 2 tiling of the N/4 packing (its generation takes
+half an hour and more on a loaded 2-core machine). The load
 average (of the whole machine) is printed with each row, since the machine may be shared.
 """
 import argparse
@@ -31,12 +33,13 @@ QUANTITIES = [
 
 
 def seconds(row, key):
-    """The CPU seconds of one quantity in a row (best batch; per event for events), or None."""
+    """The CPU seconds of one quantity in a row, or None: the best batch of the repeated calls,
+    the median state of the run, the cost per located change."""
     if key not in row:
         return None
     if key == "event":
         return row["event"]["per_event"] if row["event"]["events"] > 0 else None
-    return row[key]["best"]
+    return row[key]["median" if key == "state" else "best"]
 
 
 def fit(points):
@@ -74,7 +77,7 @@ def table(rows, fits, mem_fit):
     for r in rows:
         e = r.get("event")
         ev = f"{e['events']} ({e['minimizations']})" if e else "-"
-        lines.append(f"| {r['n']} | {fmt(seconds(r, 'force'))} | {fmt(seconds(r, 'newton'))} | "
+        lines.append(f"| {r['n']}{' (tiled)' if r.get('tiled') else ''} | {fmt(seconds(r, 'force'))} | {fmt(seconds(r, 'newton'))} | "
                      f"{fmt(seconds(r, 'respond'))} | {fmt(seconds(r, 'state'))} | {fmt(seconds(r, 'event'))} | {ev} | "
                      f"{r['vmhwm_kb'] / 1024:.1f} MB | {r['load']:.1f} |")
     cells = []
@@ -88,9 +91,9 @@ def table(rows, fits, mem_fit):
 
 def svg(rows, fits, mem_fit, path):
     """Two log-log panels: time per operation and peak memory against N."""
-    W, H, pad = 980, 440, 60
+    W, H, pad = 980, 560, 60
     pw = (W - 3 * pad) / 2
-    ph = H - 2 * pad
+    ph = H - 2 * pad - 110  # room for the legend under each panel
     ns = [r["n"] for r in rows]
     lo_n, hi_n = math.log10(min(ns)) - 0.1, math.log10(max(ns)) + 0.1
     out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H}" '
@@ -108,7 +111,7 @@ def svg(rows, fits, mem_fit, path):
                    f'stroke="black"/>')
         out.append(f'<text x="{x0 + pw / 2}" y="{pad - 20}" text-anchor="middle" '
                    f'font-size="14">{title}</text>')
-        out.append(f'<text x="{x0 + pw / 2}" y="{H - 15}" text-anchor="middle">N</text>')
+        out.append(f'<text x="{x0 + pw / 2}" y="{pad + ph + 36}" text-anchor="middle">N</text>')
         out.append(f'<text x="{x0 - 45}" y="{pad + ph / 2}" text-anchor="middle" '
                    f'transform="rotate(-90 {x0 - 45} {pad + ph / 2})">{ylabel}</text>')
         for n in ns:
@@ -121,18 +124,18 @@ def svg(rows, fits, mem_fit, path):
                            f'y2="{Y(10 ** d):.1f}" stroke="#ddd"/>')
                 out.append(f'<text x="{x0 - 5}" y="{Y(10 ** d) + 4:.1f}" text-anchor="end">'
                            f'1e{d}</text>')
-        for k, (label, colour, points, f) in enumerate(series):
+        for k, (label, colour, points, f, scale) in enumerate(series):
             for n, v in points:
                 out.append(f'<circle cx="{X(n):.1f}" cy="{Y(v):.1f}" r="4" fill="{colour}"/>')
             if f:
                 b, a = f
                 n0, n1 = min(p[0] for p in points), max(p[0] for p in points)
-                y0, y1 = math.exp(a) * n0 ** b, math.exp(a) * n1 ** b
+                y0, y1 = scale * math.exp(a) * n0 ** b, scale * math.exp(a) * n1 ** b
                 out.append(f'<line x1="{X(n0):.1f}" y1="{Y(y0):.1f}" x2="{X(n1):.1f}" '
                            f'y2="{Y(y1):.1f}" stroke="{colour}" stroke-width="1.5"/>')
-            ly = pad + 15 + 16 * k
+            ly = pad + ph + 60 + 16 * k
             out.append(f'<circle cx="{x0 + 12}" cy="{ly - 4}" r="4" fill="{colour}"/>')
-            text = f"{label} (N^{f[0]:.2f})" if f else label
+            text = f"{label}: fitted N^{f[0]:.2f}" if f else label
             out.append(f'<text x="{x0 + 22}" y="{ly}">{text}</text>')
 
     def bounds(values):
@@ -143,13 +146,13 @@ def svg(rows, fits, mem_fit, path):
     for key, label, scale, colour in QUANTITIES:
         pts = [(r["n"], seconds(r, key) * scale) for r in rows if seconds(r, key)]
         if pts:
-            series.append((label, colour, pts, fits.get(key)))
+            series.append((label, colour, pts, fits.get(key), scale))
     ylo, yhi = bounds([v for s in series for _, v in s[2]])
     panel(pad, "CPU time per operation (long double)", "ms", series, ylo, yhi)
     mem = [(r["n"], r["vmhwm_kb"] / 1024) for r in rows]
     mlo, mhi = bounds([v for _, v in mem])
     panel(2 * pad + pw, "Peak memory of the process", "MB (VmHWM)",
-          [("peak memory", "#9467bd", mem, mem_fit)], mlo, mhi)
+          [("peak memory", "#9467bd", mem, mem_fit, 1 / 1024)], mlo, mhi)
     out.append("</svg>")
     with open(path, "w") as f:
         f.write("\n".join(out) + "\n")
@@ -164,9 +167,13 @@ def main():
     ap.add_argument("--sizes", default="64,256,1024,4096,16384")
     ap.add_argument("--cheap", default="16384",
                     help="sizes that measure only the force call and the Newton step")
+    ap.add_argument("--tile", default="16384",
+                    help="sizes made as the 2 x 2 tiling of the N/4 packing (cheap ones only), "
+                         "since generating them takes long")
     ap.add_argument("--repeat", type=int, default=5, help="batches per measurement")
     ap.add_argument("--events", type=int, default=4, help="located changes per event run")
     ap.add_argument("--svg", help="write the plot here")
+    ap.add_argument("--png", help="also write the plot as a PNG (rsvg-convert, Debian librsvg2-bin)")
     ap.add_argument("--json", help="write the raw results here")
     ap.add_argument("--merge", help="also the rows of an earlier --json file, for sizes not run now")
     a = ap.parse_args()
@@ -174,12 +181,13 @@ def main():
     env = dict(os.environ, JAMSCOPE_BENCH_FIXTURES=a.fixtures)
     sizes = [int(s) for s in a.sizes.split(",") if s]
     cheap = {int(s) for s in a.cheap.split(",") if s}
+    tile = {int(s) for s in a.tile.split(",") if s}
     start = time.time()
     print(f"# {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, load {os.getloadavg()[0]:.1f}",
           file=sys.stderr)
     for n in sizes:
         t0 = time.time()
-        run(binary, [str(n), "--generate"], env)
+        run(binary, [str(n), "--generate"] + (["--tiled"] if n in tile else []), env)
         print(f"# packing N={n}: {time.time() - t0:.1f} s", file=sys.stderr)
     rows = []
     for n in sizes:
@@ -187,6 +195,8 @@ def main():
         args = [str(n), "--repeat", str(a.repeat), "--events", str(a.events)]
         if n in cheap:
             args += ["--only", "force,newton,respond"]
+        if n in tile:
+            args += ["--tiled"]
         row = run(binary, args, env)
         row["load"] = (load0 + os.getloadavg()[0]) / 2
         rows.append(row)
@@ -206,8 +216,13 @@ def main():
     if a.json:
         with open(a.json, "w") as f:
             json.dump(rows, f, indent=1)
-    if a.svg:
-        svg(rows, fits, mem_fit, a.svg)
+    if a.svg or a.png:
+        path = a.svg or a.png + ".svg"
+        svg(rows, fits, mem_fit, path)
+        if a.png:
+            subprocess.run(["rsvg-convert", "-o", a.png, path], check=True)
+            if not a.svg:
+                os.remove(path)
 
 
 if __name__ == "__main__":
