@@ -144,6 +144,35 @@ private slots:
         QVERIFY(next[0]->motionX.empty() && next[0]->diskPressure.empty());
     }
 
+    // A Step at a time (one advance each, the session keeping its protocol and what it reuses
+    // between them) locates the changes of one Run over the same strain: the same types and
+    // contacts, at strains within the bracket of 1e-9.
+    void stepsOneAtATimeFindTheChangesOfARun() {
+        const std::vector<FramePtr> steps = shearedWith(bare);
+        auto session = Session::create(fixtures::jammed(1e-3), shearSettings(bare));
+        std::vector<ContactChange> run;
+        QVERIFY(session
+                    ->advance(steps.back()->strain, nullptr,
+                              [&](FramePtr f) {
+                                  run.insert(run.end(), f->events.begin(), f->events.end());
+                              })
+                    .empty());
+        std::vector<ContactChange> stepped;
+        for (const FramePtr& f : steps)
+            stepped.insert(stepped.end(), f->events.begin(), f->events.end());
+        QCOMPARE(stepped.size(), run.size());
+        QVERIFY(run.size() >= 3);
+        for (std::size_t k = 0; k < run.size(); ++k) {
+            QVERIFY(stepped[k].type == run[k].type);
+            QVERIFY(stepped[k].added == run[k].added && stepped[k].removed == run[k].removed);
+            QVERIFY2(std::abs(stepped[k].strain - run[k].strain) <= 1e-9,
+                     qPrintable(QString("change %1: %2 vs %3")
+                                    .arg(k)
+                                    .arg(stepped[k].strain, 0, 'g', 17)
+                                    .arg(run[k].strain, 0, 'g', 17)));
+        }
+    }
+
     // A frame without per-disk pressure gives it from its contacts (what the inspector, a past
     // frame coloured by pressure and the VTK export use): the frame's own values, to rounding
     // (each is a sum of a disk's few contacts, made in double rather than in long double).
