@@ -28,3 +28,7 @@ target_link_libraries(jamscope-bench-landscape PRIVATE jamscope_core)
 # memory, at one N per process; benchmarks/scaling.py runs it over N and fits the exponents.
 add_executable(jamscope-bench-scaling bench_scaling.cpp)
 target_link_libraries(jamscope-bench-scaling PRIVATE jamscope_core)
+
+# jamscope-bench-session: CPU time of the app's Step (one Session::advance each) against a Run.
+add_executable(jamscope-bench-session bench_session.cpp)
+target_link_libraries(jamscope-bench-session PRIVATE jamscope_core)
