@@ -51,12 +51,58 @@ Real mixedAffineSecond(const std::vector<Contact<Real>>& contacts, const StrainR
     return sum;
 }
 
-// The fill-reducing ordering of one sparsity pattern: P (the factor is that of P H P^T) and its
-// inverse. Approximate minimum degree depends only on the pattern, so a state whose backbone has
-// the pairs of an earlier one gets the very same permutation without computing it again.
+namespace {
+
+// The symbolic analysis of the sparse LDL^T of one (permuted) sparsity pattern: the elimination
+// tree and the number of nonzeros of each column of L (Davis, Direct Methods for Sparse Linear
+// Systems, 2006, ch. 4). Like the ordering it depends only on the pattern.
+struct SymbolicAnalysis {
+    Eigen::VectorXi parent, columnCounts, outer;
+};
+
+// Eigen's simplicial LDL^T (upper triangle, the ordering applied by the caller), able to take
+// over the symbolic analysis of an earlier factor of the same pattern, so that a new factor of
+// that pattern is only the numeric factorization (Eigen's analyzePattern once, factorize many;
+// the factors themselves must stay apart, since every state keeps its own).
+template <class T>
+class PatternLDLT
+    : public Eigen::SimplicialLDLT<SparseMatrix<T>, Eigen::Upper, Eigen::NaturalOrdering<int>> {
+public:
+    /// Analyses the pattern of a and factors it; the analysis is then analysis().
+    void factorizeNew(const SparseMatrix<T>& a) {
+        this->analyzePattern(a);
+        this->factorize(a);
+    }
+    /// Factors a matrix of an analysed pattern with that analysis.
+    void factorizeAnalysed(const SparseMatrix<T>& a, const SymbolicAnalysis& s) {
+        const int n = static_cast<int>(a.rows());
+        // The analysis of an empty matrix marks the solver initialized (that flag is private
+        // to Eigen's base class); the analysis of a's pattern is then put in its place.
+        this->analyzePattern_preordered(SparseMatrix<T>(0, 0), true);
+        this->m_matrix.resize(n, n);
+        std::copy(s.outer.data(), s.outer.data() + n + 1, this->m_matrix.outerIndexPtr());
+        this->m_matrix.resizeNonZeros(s.outer[n]);
+        this->m_parent = s.parent;
+        this->m_nonZerosPerCol = s.columnCounts;
+        this->factorize(a);
+    }
+    SymbolicAnalysis analysis() const {
+        const int n = static_cast<int>(this->m_matrix.rows());
+        const Eigen::Map<const Eigen::VectorXi> outer(this->m_matrix.outerIndexPtr(), n + 1);
+        return {this->m_parent, this->m_nonZerosPerCol, outer};
+    }
+};
+
+} // namespace
+
+// The fill-reducing ordering of one sparsity pattern, P (the factor is that of P H P^T), its
+// inverse, and the symbolic analysis of P H P^T. Approximate minimum degree depends only on the
+// pattern, so a state whose backbone has the pairs of an earlier one gets the very same
+// permutation and elimination tree without computing them again.
 template <class Real>
 struct LinearResponse<Real>::Ordering {
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> p, pinv;
+    SymbolicAnalysis symbolic;
 };
 
 // Long double is x87 arithmetic, three to four times slower than double (SSE2) in the sparse
@@ -71,8 +117,7 @@ struct LinearResponse<Real>::Ordering {
 template <class Real>
 struct LinearResponse<Real>::Solver {
     template <class T>
-    using Factor =
-        Eigen::SimplicialLDLT<SparseMatrix<T>, Eigen::Upper, Eigen::NaturalOrdering<int>>;
+    using Factor = PatternLDLT<T>;
     static constexpr bool refine = !std::is_same_v<Real, double>;
 
     SparseMatrix<Real> matrix; // the backbone Hessian (with the box row), both triangles
@@ -179,18 +224,28 @@ LinearResponse<Real>::LinearResponse(const Packing<Real>& p, const ContactNetwor
     SparseMatrix<Real>& h = solver_->matrix;
     h.resize(m, m);
     h.setFromTriplets(t.begin(), t.end());
-    if (orderingFrom && orderingFrom->samePattern(*this))
+    std::shared_ptr<Ordering> fresh; // a new pattern's: analysed by its first factorization
+    if (orderingFrom && orderingFrom->samePattern(*this)) {
         ordering_ = orderingFrom->ordering_;
-    if (!ordering_) {
-        auto o = std::make_shared<Ordering>();
-        Eigen::AMDOrdering<int>()(h, o->pinv);
-        o->p = o->pinv.inverse();
-        ordering_ = std::move(o);
+    } else {
+        fresh = std::make_shared<Ordering>();
+        Eigen::AMDOrdering<int>()(h, fresh->pinv);
+        fresh->p = fresh->pinv.inverse();
+        ordering_ = fresh;
     }
     const SparseMatrix<Real> permuted = permutedUpper(h, ordering_->p);
+    // The first factorization of a pattern analyses it; every later one takes that over.
+    auto factor = [&](auto& f, const auto& matrix) {
+        if (fresh && fresh->symbolic.outer.size() == 0) {
+            f.factorizeNew(matrix);
+            fresh->symbolic = f.analysis();
+        } else {
+            f.factorizeAnalysed(matrix, ordering_->symbolic);
+        }
+    };
     // A stable minimum has a positive definite backbone Hessian.
     if constexpr (Solver::refine) {
-        solver_->fast.compute(permuted.template cast<double>());
+        factor(solver_->fast, SparseMatrix<double>(permuted.template cast<double>()));
         const int sign = solver_->fast.info() == Eigen::Success
                              ? definiteness(Vector<double>(solver_->fast.vectorD()), m)
                              : 0;
@@ -200,7 +255,7 @@ LinearResponse<Real>::LinearResponse(const Packing<Real>& p, const ContactNetwor
             return;
         }
     }
-    solver_->exact.compute(permuted);
+    factor(solver_->exact, permuted);
     stable_ = solver_->exact.info() == Eigen::Success &&
               definiteness(Vector<Real>(solver_->exact.vectorD()), m) > 0;
 }
@@ -238,7 +293,8 @@ Vector<Real> LinearResponse<Real>::solveBackbone(const Vector<Real>& rhs) const 
     }
     // Refinement does not converge (kappa(H) near 1/eps_double): the long-double factor.
     const SparseMatrix<Real> permuted = permutedUpper(solver_->matrix, P);
-    typename Solver::template Factor<Real> exact(permuted);
+    typename Solver::template Factor<Real> exact;
+    exact.factorizeAnalysed(permuted, ordering_->symbolic);
     return Pinv * Vector<Real>(exact.solve(Vector<Real>(P * rhs)));
 }
 
