@@ -13,9 +13,14 @@ bool sameState(const Packing<Real>& a, const Packing<Real>& b) {
 template <class Real>
 std::shared_ptr<const LinearResponse<Real>>
 ResponseCache<Real>::Lease::find(const Packing<Real>& p, Ensemble ensemble) const {
-    for (const auto& r : store_->responses)
-        if (r->ensemble() == ensemble && sameState(r->packing(), p))
-            return r;
+    auto& list = store_->responses;
+    for (auto it = list.begin(); it != list.end(); ++it)
+        if ((*it)->ensemble() == ensemble && sameState((*it)->packing(), p)) {
+            // The most recently used first: the state a run goes on from (the end of a step
+            // whose changes were located by many trials after it) stays at hand.
+            std::rotate(list.begin(), it, std::next(it));
+            return list.front();
+        }
     return nullptr;
 }
 

@@ -21,7 +21,7 @@ template <class Real>
 class ResponseCache {
     struct Store {
         Interaction<Real> interaction;
-        std::deque<std::shared_ptr<const LinearResponse<Real>>> responses; // most recent first
+        std::deque<std::shared_ptr<const LinearResponse<Real>>> responses; // last used first
     };
 
 public:
@@ -45,7 +45,8 @@ public:
         Lease(const Lease&) = delete; // store_ may point into this lease
         Lease& operator=(const Lease&) = delete;
         Interaction<Real>& interaction() { return store_->interaction; }
-        /// The response computed for exactly this state in this ensemble, or null.
+        /// The response computed for exactly this state in this ensemble, or null; found, it
+        /// becomes the most recently used (the last to be dropped).
         std::shared_ptr<const LinearResponse<Real>> find(const Packing<Real>& p,
                                                          Ensemble ensemble) const;
         /// A response whose Hessian has the pattern of this network's (for its ordering), or

@@ -66,9 +66,10 @@ void QuasistaticProtocol<Real>::applyAffineStep(Packing<Real>& p, double dq) con
 }
 
 template <class Real>
-Packing<Real> QuasistaticProtocol<Real>::stepFrom(const Packing<Real>& from, double dq,
-                                                  MinimizationReport* report,
-                                                  const StateRecord<Real>* fromRecord) const {
+Packing<Real>
+QuasistaticProtocol<Real>::stepFrom(const Packing<Real>& from, double dq,
+                                    MinimizationReport* report, const StateRecord<Real>* fromRecord,
+                                    std::shared_ptr<const LinearResponse<Real>> chord) const {
     Packing<Real> p = from;
     if (fromRecord && fromRecord->stable)
         p = predict(from, *fromRecord, dq);
@@ -76,9 +77,10 @@ Packing<Real> QuasistaticProtocol<Real>::stepFrom(const Packing<Real>& from, dou
         applyAffineStep(p, dq);
     p.validate();
     auto lease = reuse_.lease();
-    // From the factorization of the start (if it is known), one or two chord steps usually reach
-    // the minimum; its response (one factorization) then serves for its record and the next step.
-    const auto nearby = lease.find(from, spec_.ensemble);
+    // From the factorization of the start (if it is known), or of the state the step is expected
+    // to end near, one or two chord steps usually reach the minimum; its response (one
+    // factorization) then serves for its record and the next step.
+    const auto nearby = chord ? std::move(chord) : lease.find(from, spec_.ensemble);
     std::shared_ptr<const LinearResponse<Real>> response;
     const MinimizationReport r =
         minimizeNear(p, lease.interaction(), spec_.minimizer, nearby.get(), response);
@@ -90,9 +92,12 @@ Packing<Real> QuasistaticProtocol<Real>::stepFrom(const Packing<Real>& from, dou
 }
 
 template <class Real>
-void QuasistaticProtocol<Real>::accept(Packing<Real> state, StateRecord<Real> record) {
+void QuasistaticProtocol<Real>::accept(Packing<Real> state, StateRecord<Real> record,
+                                       std::shared_ptr<const LinearResponse<Real>> response) {
     state_ = std::move(state);
     record_ = std::move(record);
+    if (response && sameState(response->packing(), state_))
+        reuse_.lease().remember(std::move(response));
 }
 
 template <class Real>

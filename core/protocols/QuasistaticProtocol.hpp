@@ -57,11 +57,19 @@ public:
     /// The minimization starts from the linear-response prediction when the record of `from` is
     /// given: its residual forces are O(dq^2), so the minimizer gathers no momentum and cannot
     /// carry the state over a barrier that still exists (which would misplace a jump change).
+    /// The chord steps of the minimization use the factorization of `chord` if it is given (the
+    /// response of a state on the branch the step is expected to end on: across a contact
+    /// change that is not `from`'s), else `from`'s if this protocol has it at hand; either way
+    /// the minimum is the same.
     /// Throws BadInput if the step makes the packing invalid (e.g. a diameter <= 0).
     Packing<Real> stepFrom(const Packing<Real>& from, double dq, MinimizationReport* report,
-                           const StateRecord<Real>* fromRecord = nullptr) const;
-    /// Replaces the current state by an already minimized one and its record.
-    void accept(Packing<Real> state, StateRecord<Real> record);
+                           const StateRecord<Real>* fromRecord = nullptr,
+                           std::shared_ptr<const LinearResponse<Real>> chord = nullptr) const;
+    /// Replaces the current state by an already minimized one and its record; `response` (if
+    /// given, the state's own, e.g. knownResponse() when it was computed) is kept at hand for the
+    /// next step.
+    void accept(Packing<Real> state, StateRecord<Real> record,
+                std::shared_ptr<const LinearResponse<Real>> response = nullptr);
     /// Takes a step from the current state and accepts it.
     const StateRecord<Real>& step(double dq);
 

@@ -47,6 +47,9 @@ struct Side {
     Packing<Real> state;
     StateRecord<Real> record;
     double from = std::numeric_limits<double>::quiet_NaN(); ///< strain it was minimized from
+    /// The factorization its minimization ended with (held while the side is in use: the
+    /// protocol's cache keeps only the last few).
+    std::shared_ptr<const LinearResponse<Real>> response;
 };
 
 template <class Real>
@@ -88,7 +91,7 @@ private:
             const bool last = remaining <= dq * (1 + 1e-3);
             const double h = direction * (last ? remaining : dq);
             Side<Real> next;
-            if (!minimized(Side<Real>{protocol_.state(), protocol_.record()}, h, next))
+            if (!minimized(current(), h, next))
                 return cancelled() ? cancel()
                                    : stop("minimization failed: " + toString(next.record.status));
             const bool changed = next.record.network != protocol_.record().network;
@@ -105,7 +108,7 @@ private:
                     dq = std::min(2 * std::abs(h), s_.maxStep);
             }
             if (changed) {
-                if (!locate(Side<Real>{protocol_.state(), protocol_.record()}, next))
+                if (!locate(current(), next))
                     return cancelled() ? cancel()
                                        : stop("minimization failed while refining: " +
                                               toString(report_.status));
@@ -113,13 +116,19 @@ private:
                     dq = s_.step;
             }
             reached = last;
-            protocol_.accept(next.state, next.record);
+            protocol_.accept(next.state, next.record, next.response);
             ++result_.steps;
             keep();
             if (cb_.onStep)
                 cb_.onStep(protocol_.record(), protocol_.state());
         }
         return std::move(result_);
+    }
+
+    // The protocol's current state as the start of a step.
+    Side<Real> current() const {
+        return {protocol_.state(), protocol_.record(), std::numeric_limits<double>::quiet_NaN(),
+                protocol_.knownResponse(protocol_.state())};
     }
 
     // The accepted state, into the result if the caller wants every one.
@@ -140,10 +149,15 @@ private:
         return stop("cancelled");
     }
 
-    // The minimized state at strain(from) + h; false if the minimization did not succeed.
-    bool minimized(const Side<Real>& from, double h, Side<Real>& out) {
-        out.state = protocol_.stepFrom(from.state, h, &report_, &from.record);
+    // The minimized state at strain(from) + h; false if the minimization did not succeed. The
+    // chord steps use the factorization of `expected` if given (the state whose branch the
+    // step is expected to end on).
+    bool minimized(const Side<Real>& from, double h, Side<Real>& out,
+                   const Side<Real>* expected = nullptr) {
+        out.state = protocol_.stepFrom(from.state, h, &report_, &from.record,
+                                       expected ? expected->response : from.response);
         out.from = from.record.strain;
+        out.response = protocol_.knownResponse(out.state);
         ++result_.minimizations;
         out.record = protocol_.analyze(out.state, report_);
         return report_.status == MinimizationStatus::Converged ||
@@ -221,7 +235,12 @@ private:
                 b = a;
                 return true;
             }
-            if (!minimized(a, end - a.record.strain, b))
+            // Across a point change the minimum moves continuously, so the end of the step
+            // reached from before it is the state the path reaches from just past it: no new
+            // minimization (if more changes lie between, b is the bracket's far side, as for
+            // the first one). After a jump the disks settle from where the old minimum
+            // vanished, which a state reached from further back need not reflect.
+            if (c.type != ChangeType::Point && !minimized(a, end - a.record.strain, b))
                 return false;
         }
         return true;
@@ -379,6 +398,18 @@ private:
             ++predictions;
             return trial;
         }
+        // The side whose branch the trial is expected to end on, if it is hi and the change is
+        // a point change of a few contacts: its factorization then takes the trial's chord
+        // steps (lo's Hessian lacks the contact that forms or still has the one that opens,
+        // and its chord steps would not converge). Null for lo (the default) or a jump, where
+        // hi's branch is not reached by a short path.
+        const Side<Real>* expected(const Side<Real>& lo, const Side<Real>& hi) const {
+            if (!predicted || expectLo)
+                return nullptr;
+            std::vector<PairImage> added, removed;
+            networkDifference(lo.record.contactSet, hi.record.contactSet, added, removed);
+            return added.size() + removed.size() <= 4 ? &hi : nullptr;
+        }
         // What the trial's network turned out to be; lo or hi is about to be replaced by it.
         void outcome(bool isLo, const Side<Real>& lo, const Side<Real>& hi) {
             if (predicted)
@@ -398,7 +429,7 @@ private:
                 break; // the floating-point floor of the strain
             const double trial = guard.next(*this, lo, hi, width, mid);
             Side<Real> m;
-            if (!minimized(lo, trial - lo.record.strain, m))
+            if (!minimized(lo, trial - lo.record.strain, m, guard.expected(lo, hi)))
                 return false;
             const bool same = m.record.network == lo.record.network;
             guard.outcome(same, lo, hi);
