@@ -4,14 +4,24 @@
 // configuration is one deterministic run whose accuracy matters as much as its time.
 //
 // Usage: jamscope-bench-protocols [--quick]   (prints a Markdown table)
+//        jamscope-bench-protocols --state-cost FILE [STEPS]
+// The second form prices one quasistatic state of the packing in FILE (shear steps of 1e-5 at
+// fixed phi and at fixed p, long double, no event expected) in units of one sparse factorization
+// of its backbone Hessian as the linear response does it (AMD ordering, double LDL^T), with the
+// parts of that factorization (ordering, symbolic analysis, numeric factorization) timed apart.
+// CPU time (std::clock), so that other jobs on the machine do not count.
 #include "generation/JammingGenerator.hpp"
+#include "io/PackingFile.hpp"
 #include "protocols/Preset.hpp"
 #include "protocols/StrainRun.hpp"
-#include "io/PackingFile.hpp"
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseCholesky>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -87,9 +97,102 @@ Case disorderedCase() {
     return c;
 }
 
+double cpuSeconds() {
+    return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
+
+// CPU seconds per call of f, over enough calls to take a tenth of a second.
+template <class F>
+double perCall(F&& f) {
+    int calls = 0;
+    const double t0 = cpuSeconds();
+    double t = t0;
+    do {
+        f();
+        ++calls;
+        t = cpuSeconds();
+    } while (t - t0 < 0.1);
+    return (t - t0) / calls;
+}
+
+// The backbone Hessian of a state as the linear response factors it: rattlers and the first
+// backbone disk (the two translations) left out, upper triangle in double.
+SparseMatrix<double> backboneHessian(const Packing<Real>& p) {
+    const ContactNetwork<Real> network(p.size(), Interaction<Real>().contacts(p));
+    const SparseMatrix<Real> h = hessianOf(network.backbone(), p.alpha, p.size());
+    std::vector<int> index(2 * p.size(), -1);
+    int m = 0;
+    bool held = false;
+    for (int i = 0; i < p.size(); ++i) {
+        if (network.isRattler(i))
+            continue;
+        if (held) {
+            index[2 * i] = m++;
+            index[2 * i + 1] = m++;
+        }
+        held = true;
+    }
+    std::vector<Eigen::Triplet<double>> t;
+    for (int k = 0; k < h.outerSize(); ++k)
+        for (SparseMatrix<Real>::InnerIterator it(h, k); it; ++it)
+            if (index[it.row()] >= 0 && index[it.col()] >= 0 && it.row() <= it.col())
+                t.emplace_back(index[it.row()], index[it.col()], static_cast<double>(it.value()));
+    SparseMatrix<double> upper(m, m);
+    upper.setFromTriplets(t.begin(), t.end());
+    return upper;
+}
+
+int stateCost(const std::string& file, int steps) {
+    const Packing<Real> packing = readPacking<Real>(file);
+    // One factorization and its parts, on the initial state's Hessian.
+    const SparseMatrix<double> h = backboneHessian(packing);
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> pinv;
+    const double amd = perCall([&] { Eigen::AMDOrdering<int>()(h, pinv); });
+    SparseMatrix<double> permuted(h.rows(), h.cols());
+    permuted.selfadjointView<Eigen::Upper>() = h.selfadjointView<Eigen::Upper>().twistedBy(
+        Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>(pinv.inverse()));
+    permuted = SparseMatrix<double>(SparseMatrix<double>(permuted.transpose()).transpose());
+    Eigen::SimplicialLDLT<SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt;
+    const double symbolic = perCall([&] { ldlt.analyzePattern(permuted); });
+    const double numeric = perCall([&] { ldlt.factorize(permuted); });
+    std::printf("backbone Hessian: %ld x %ld, %ld nonzeros in the upper triangle, %ld in L\n\n",
+                static_cast<long>(h.rows()), static_cast<long>(h.cols()),
+                static_cast<long>(h.nonZeros()),
+                static_cast<long>(ldlt.matrixL().nestedExpression().nonZeros()));
+    std::printf("| part | CPU ms | in numeric factorizations |\n|---|---|---|\n");
+    std::printf("| AMD ordering | %.3f | %.2f |\n", 1e3 * amd, amd / numeric);
+    std::printf("| symbolic analysis | %.3f | %.2f |\n", 1e3 * symbolic, symbolic / numeric);
+    std::printf("| numeric factorization (double LDL^T) | %.3f | 1 |\n\n", 1e3 * numeric);
+    std::printf("| ensemble | states | CPU ms per state | in numeric factorizations |\n"
+                "|---|---|---|---|\n");
+    for (const Ensemble e : {Ensemble::FixedPhi, Ensemble::FixedPressure}) {
+        ProtocolSpec spec;
+        spec.protocol = Protocol::Shear;
+        spec.ensemble = e;
+        if (e == Ensemble::FixedPressure) {
+            const auto contacts = Interaction<Real>().contacts(packing);
+            spec.targetPressure =
+                static_cast<double>(virialPressure(contacts, packing.alpha, packing.box.area()));
+        }
+        spec.minimizer.tolerance = paperTolerance(e);
+        QuasistaticProtocol<Real> protocol(packing, spec);
+        const std::string network = protocol.record().network;
+        const double t0 = cpuSeconds();
+        for (int k = 0; k < steps; ++k)
+            protocol.step(1e-5);
+        const double perState = (cpuSeconds() - t0) / steps;
+        std::printf("| %s | %d%s | %.2f | %.1f |\n", toString(e).c_str(), steps,
+                    protocol.record().network == network ? "" : " (the network changed)",
+                    1e3 * perState, perState / numeric);
+    }
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
+    if (argc > 2 && std::strcmp(argv[1], "--state-cost") == 0)
+        return stateCost(argv[2], argc > 3 ? std::atoi(argv[3]) : 10);
     const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
     std::vector<Case> cases{presetCase("gamma-pressure"), disorderedCase()};
     std::printf("| system | stepping | run time (s) | minimizations | events found / reference | "

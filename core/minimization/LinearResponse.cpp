@@ -281,7 +281,13 @@ Vector<Real> LinearResponse<Real>::solveBackbone(const Vector<Real>& rhs) const 
         const Real size = dx.cwiseAbs().maxCoeff();
         if (pass == 0)
             first = size;
-        if (size <= Real(8) * eps * x.cwiseAbs().maxCoeff())
+        const Real floor = Real(8) * eps * x.cwiseAbs().maxCoeff();
+        if (size <= floor)
+            return x;
+        // The passes shrink the error geometrically, by rho = size / previous each: the next
+        // correction would be about size rho. Below the floor, that pass (a residual and a
+        // solve) would not change x beyond its rounding and is left out.
+        if (pass > 0 && size < Real(1e-2) * previous && size * (size / previous) <= floor)
             return x;
         if (pass > 0 && !(size < Real(0.5) * previous)) {
             if (previous <= Real(1e-6) * first)
