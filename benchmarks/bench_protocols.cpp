@@ -155,6 +155,11 @@ int stateCost(const std::string& file, int steps) {
     Eigen::SimplicialLDLT<SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt;
     const double symbolic = perCall([&] { ldlt.analyzePattern(permuted); });
     const double numeric = perCall([&] { ldlt.factorize(permuted); });
+    // The same in long double (x87), as the baseline factored every Hessian.
+    const SparseMatrix<Real> permutedLong = permuted.cast<Real>();
+    Eigen::SimplicialLDLT<SparseMatrix<Real>, Eigen::Upper, Eigen::NaturalOrdering<int>> ldltLong;
+    ldltLong.analyzePattern(permutedLong);
+    const double numericLong = perCall([&] { ldltLong.factorize(permutedLong); });
     std::printf("backbone Hessian: %ld x %ld, %ld nonzeros in the upper triangle, %ld in L\n\n",
                 static_cast<long>(h.rows()), static_cast<long>(h.cols()),
                 static_cast<long>(h.nonZeros()),
@@ -162,7 +167,9 @@ int stateCost(const std::string& file, int steps) {
     std::printf("| part | CPU ms | in numeric factorizations |\n|---|---|---|\n");
     std::printf("| AMD ordering | %.3f | %.2f |\n", 1e3 * amd, amd / numeric);
     std::printf("| symbolic analysis | %.3f | %.2f |\n", 1e3 * symbolic, symbolic / numeric);
-    std::printf("| numeric factorization (double LDL^T) | %.3f | 1 |\n\n", 1e3 * numeric);
+    std::printf("| numeric factorization (double LDL^T) | %.3f | 1 |\n", 1e3 * numeric);
+    std::printf("| numeric factorization (long double LDL^T) | %.3f | %.2f |\n\n",
+                1e3 * numericLong, numericLong / numeric);
     std::printf("| ensemble | states | CPU ms per state | in numeric factorizations |\n"
                 "|---|---|---|---|\n");
     for (const Ensemble e : {Ensemble::FixedPhi, Ensemble::FixedPressure}) {

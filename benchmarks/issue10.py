@@ -82,6 +82,13 @@ STEPPING = [
     ("bidisperse phi = 0.86, shear at fixed p", "bidisperse1024.xyz", "pressure", 1e-3),
     ("polydisperse p = 1e-4, shear at fixed phi", "poly1024.h5", "phi", 2e-4),
     ("polydisperse p = 1e-4, shear at fixed p", "poly1024.h5", "pressure", 2e-4),
+    # Through the bidisperse packing's first jump only (gamma = 3.53e-4): after it, which basin
+    # the jump ends in is decided below the bracket (docs/benchmarks.md), and the two builds may
+    # go on along different paths with different numbers of events.
+    ("bidisperse phi = 0.86, shear at fixed phi, to the first jump", "bidisperse1024.xyz", "phi",
+     3.6e-4),
+    ("bidisperse phi = 0.86, shear at fixed p, to the first jump", "bidisperse1024.xyz",
+     "pressure", 3.6e-4),
 ]
 
 
@@ -129,6 +136,8 @@ def stepping(a, old, new):
           "CPU s (fixed cost) | wall s | steps per CPU s | ratio new/old | events identical |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for k, (name, file, ensemble, to) in enumerate(STEPPING):
+        if a.only and a.only not in name:
+            continue
         for rep in range(a.repeat):
             runs = []
             for b in (old, new):
@@ -268,6 +277,22 @@ def aqs(a, old, new):
               "%s | %s | %.2f |" % (style, ", dt %g" % dt if style == "fire" else "", l, steps,
                                     float(total)))
         sys.stdout.flush()
+    # At fixed pressure: the box relaxes in every minimization (fix box/relax, which needs a
+    # line-search minimizer), at the packing's own pressure as Jamscope's fixed-p run takes it.
+    out = new("measure", path(a.work, "bidisperse1024.xyz"), "--json")
+    pressure = json.loads(out[0])["pressure"]
+    log = path(a.work, "lmp-aqs-pressure.log")
+    l = load()
+    run(["lmp", "-nocite", "-log", log, "-screen", "none", "-var", "data",
+         path(a.work, "bidisperse1024.data"), "-var", "table", path(a.work, "harmonic.table"),
+         "-var", "style", "cg", "-var", "ftol", "1e-10", "-var", "pressure", "%.17g" % pressure,
+         "-var", "dgamma", "1e-5", "-var", "steps", "100",
+         "-in", os.path.join(LAMMPS, "in.aqs-pressure")], timeout=3600)
+    total, steps = subprocess.run([sys.executable, TOOL, "loop", log], capture_output=True,
+                                  text=True).stdout.split()
+    print("| bidisperse phi = 0.86, gamma 0 -> 1e-3, fixed p = %.6g | LAMMPS | min_style cg, "
+          "fix box/relax, ftol 1e-10 | %s | %s | %.2f |" % (pressure, l, steps, float(total)))
+    sys.stdout.flush()
 
 
 TABLES = [("inputs", inputs), ("stepping", stepping), ("generate", generate),
@@ -281,6 +306,7 @@ if __name__ == "__main__":
     ap.add_argument("--new", required=True)
     ap.add_argument("--work", required=True)
     ap.add_argument("--repeat", type=int, default=1)
+    ap.add_argument("--only", default="", help="stepping: only the rows whose name contains this")
     ap.add_argument("tables", nargs="+")
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
