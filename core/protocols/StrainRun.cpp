@@ -157,9 +157,9 @@ private:
         out.state = protocol_.stepFrom(from.state, h, &report_, &from.record,
                                        expected ? expected->response : from.response);
         out.from = from.record.strain;
-        out.response = protocol_.knownResponse(out.state);
         ++result_.minimizations;
         out.record = protocol_.analyze(out.state, report_);
+        out.response = protocol_.knownResponse(out.state); // computed by analyze at the latest
         return report_.status == MinimizationStatus::Converged ||
                report_.status == MinimizationStatus::PrecisionFloor;
     }

@@ -3,6 +3,7 @@
 // Secs. II A-E and the "future directions" of Sec. IV).
 #include "ProtocolFixtures.hpp"
 #include <QtTest>
+#include <map>
 
 using namespace jamscope;
 using fixtures::Real;
@@ -220,6 +221,32 @@ private slots:
         QCOMPARE(QString::fromStdString(proto.record().network),
                  QString::fromStdString(r0.network));
         QVERIFY(maxDeviation(start, proto.state(), r0, proto.record()) < 1e-12);
+    }
+
+    // Every accepted state keeps its factorization at hand for the next step, whose chord steps
+    // start from it (without it the step falls back to FIRE): the trials that locate the changes
+    // of a step, each with its own factorization, must not push the step's end out of the cache.
+    // Steps of 1e-2 on the crystal hold several point changes each.
+    void acceptedStatesKeepTheirFactorization() {
+        CrystalSpec c;
+        c.phi = 0.92;
+        QuasistaticProtocol<Real> proto(
+            hexagonalCrystal<Real>(c),
+            fixtures::spec(Protocol::Polydispersity, Ensemble::FixedPhi));
+        int missing = 0;
+        RunCallbacks<Real> callbacks;
+        callbacks.onStep = [&](const StateRecord<Real>&, const Packing<Real>& state) {
+            missing += proto.knownResponse(state) ? 0 : 1;
+        };
+        const RunResult<Real> r = runStrain(proto, fixtures::run(0.05, 1e-2), callbacks);
+        std::map<int, int> perStep;
+        for (const auto& e : r.events)
+            ++perStep[e.stepIndex];
+        int most = 0;
+        for (const auto& [step, count] : perStep)
+            most = std::max(most, count);
+        QVERIFY2(most >= 2, qPrintable(QString::number(most)));
+        QCOMPARE(missing, 0);
     }
 
     // Across a jump change the path is not retraced: back at the start the disks are elsewhere.
