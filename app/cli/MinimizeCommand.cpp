@@ -13,13 +13,15 @@ namespace jamscope::cli {
 namespace {
 
 const char* help = R"(Usage: jamscope-cli minimize IN -o OUT [--tol T] [--precision double|long]
-                             [--max-steps K] [--no-newton] [--json] [--frame K]
-                             [--type-diameter T:D,...]
+                             [--max-steps K] [--no-newton] [--fire2] [--newton-switch S]
+                             [--json] [--frame K] [--type-diameter T:D,...]
 
 Minimizes the energy of the configuration in IN at fixed box (FIRE, then a Newton polish with the
 exact sparse Hessian) until sum_i |f_i| < T (default 1e-14), and writes OUT. Reports the FIRE and
 Newton iterations, the time and the force balance reached. Exit code 3 if T was not reached (OUT
 is still written, with the best state; the status says why).
+--fire2: FIRE 2.0 (Guenole et al. 2020) instead of the FIRE of Bitzek et al. 2006.
+--newton-switch S: FIRE hands over to the Newton polish below sum_i |f_i| < S N (default 1e-7).
 )";
 
 template <class Real>
@@ -29,6 +31,9 @@ int minimizeFile(Arguments& a, const std::string& in, const PackingReadOptions& 
     s.tolerance = a.real("tol", Range::openBelow(0, 1)).value_or(1e-14);
     s.maxFireSteps = a.integer("max-steps", 1, 1L << 40).value_or(s.maxFireSteps);
     s.useNewton = !a.flag("no-newton");
+    if (a.flag("fire2"))
+        s.fire = FireParameters::fire2();
+    s.newtonSwitch = a.real("newton-switch", Range::openBelow(0, 1e3)).value_or(s.newtonSwitch);
     s.cancel = Interrupt::flag();
     a.finish();
     OutputFiles outputs("minimize");

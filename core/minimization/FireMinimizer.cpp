@@ -6,6 +6,17 @@
 
 namespace jamscope {
 
+namespace {
+
+// Sets the linear size L = sqrt(A) of the box to max(L + dL, L/2), carrying the disks affinely.
+template <class Real>
+void changeSize(Packing<Real>& p, Real A, Real dL) {
+    const Real L = std::sqrt(A), next = std::max(L + dL, Real(0.5) * L);
+    applyAffineStrain(p, Strain::Compression, next * next - A);
+}
+
+} // namespace
+
 template <class Real>
 MinimizationReport FireMinimizer<Real>::run(Packing<Real>& p, Interaction<Real>& interaction,
                                             double tolerance, long maxSteps,
@@ -55,6 +66,10 @@ MinimizationReport FireMinimizer<Real>::run(Packing<Real>& p, Interaction<Real>&
             return rep;
         }
         const Real power = f.dot(v) + fBox * vBox;
+        if (par_.version2) {
+            step2(p, f, fBox, v, vBox, dt, a, positive, step, power, A);
+            continue;
+        }
         if (power > 0) {
             const Real vn = std::sqrt(v.squaredNorm() + vBox * vBox);
             const Real fn = std::sqrt(f.squaredNorm() + fBox * fBox);
@@ -78,9 +93,51 @@ MinimizationReport FireMinimizer<Real>::run(Packing<Real>& p, Interaction<Real>&
         p.positions += dt * v;
         if (boxMoves) {
             vBox += dt * fBox;
-            const Real L = std::sqrt(A), next = std::max(L + dt * vBox, Real(0.5) * L);
-            applyAffineStrain(p, Strain::Compression, next * next - A);
+            changeSize(p, A, dt * vBox);
         }
+    }
+}
+
+template <class Real>
+void FireMinimizer<Real>::step2(Packing<Real>& p, const Vector<Real>& f, Real fBox, Vector<Real>& v,
+                                Real& vBox, Real& dt, Real& a, int& positive, long step, Real power,
+                                Real A) const {
+    const bool boxMoves = ensemble_ == Ensemble::FixedPressure;
+    Real keep = 1, mix = 0; // v <- keep v + mix f after the velocity update
+    if (power > 0) {
+        const Real vn = std::sqrt(v.squaredNorm() + vBox * vBox);
+        const Real fn = std::sqrt(f.squaredNorm() + fBox * fBox);
+        if (fn > 0) {
+            keep = Real(1) - a;
+            mix = a * vn / fn;
+        }
+        if (++positive > par_.nMin) {
+            dt = std::min(dt * Real(par_.fInc), Real(par_.dtMax));
+            a *= Real(par_.fAlpha);
+        }
+    } else {
+        positive = 0;
+        if (step >= par_.nMin && dt * Real(par_.fDec) >= Real(par_.dtMin)) {
+            dt *= Real(par_.fDec);
+            a = Real(par_.alphaStart);
+        }
+        // The inertia correction: half a step back from where the power turned negative.
+        p.positions -= (dt / Real(2)) * v;
+        if (boxMoves && vBox != Real(0)) {
+            changeSize(p, A, -(dt / Real(2)) * vBox);
+            A = p.box.area();
+        }
+        v.setZero();
+        vBox = 0;
+    }
+    v += dt * f;
+    if (mix != Real(0))
+        v = keep * v + mix * f;
+    p.positions += dt * v;
+    if (boxMoves) {
+        vBox += dt * fBox;
+        vBox = keep * vBox + mix * fBox;
+        changeSize(p, A, dt * vBox);
     }
 }
 

@@ -23,6 +23,10 @@ public:
                            long maxSteps, const std::atomic<bool>* cancel = nullptr) const;
 
 private:
+    /// One FIRE 2.0 step (FireParameters::version2) from forces f, power f.v, box area A.
+    void step2(Packing<Real>& p, const Vector<Real>& f, Real fBox, Vector<Real>& v, Real& vBox,
+               Real& dt, Real& a, int& positive, long step, Real power, Real A) const;
+
     FireParameters par_;
     Ensemble ensemble_;
     double targetPressure_;

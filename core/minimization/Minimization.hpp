@@ -26,10 +26,11 @@ struct MinimizationReport {
 };
 
 /// FIRE parameters of Bitzek et al., PRL 97, 170201 (2006); time in units of sigma sqrt(m/eps).
+/// fire2() gives FIRE 2.0 (Guenole et al., Comput. Mater. Sci. 175, 109584 (2020)).
 struct FireParameters {
     double dt = 0.05;
     double dtMax = 0.5; ///< 10 dt
-    int nMin = 5;
+    int nMin = 5;       ///< N_delay: positive-power steps before dt may grow
     double fInc = 1.1;
     double fDec = 0.5;
     double alphaStart = 0.1;
@@ -37,6 +38,24 @@ struct FireParameters {
     /// Stop with PrecisionFloor when sum_i |f_i| is within 100x of the rounding floor and has not
     /// improved by 10% for this many steps.
     long stallSteps = 20000;
+    /// FIRE 2.0 (Guenole et al. 2020, Algorithm 2): at a negative power the positions step back
+    /// by dt v / 2 (the "inertia correction") before v = 0; dt is not decreased during the first
+    /// nMin steps ("initial delay") nor below dtMin; the mixing v <- (1 - a) v + a |v| f / |f|
+    /// comes after the velocity update of the semi-implicit Euler step, with |v| and |f| of the
+    /// step's start (as in LAMMPS's min_style fire).
+    bool version2 = false;
+    double dtMin = 0; ///< FIRE 2.0: 0.02 dt
+
+    /// The parameters recommended by Guenole et al. (their Table 1): N_delay = 20, alpha_start =
+    /// 0.25, dt_max = 10 dt, dt_min = 0.02 dt, with the time step of the 2006 defaults here.
+    static FireParameters fire2() {
+        FireParameters f;
+        f.version2 = true;
+        f.nMin = 20;
+        f.alphaStart = 0.25;
+        f.dtMin = 0.02 * f.dt;
+        return f;
+    }
 };
 
 /// Fixed packing fraction (minimize U in a fixed box) or fixed pressure (minimize the enthalpy

@@ -80,6 +80,60 @@ Real forcesAmong(const Packing<Real>& p, const std::vector<PairImage>& candidate
 }
 
 template <class Real>
+const std::vector<ResolvedPair<Real>>& PairTable<Real>::resolve(const Packing<Real>& p,
+                                                                const NeighborList<Real>& list) {
+    if (list.rebuilds() == rebuilds_ && p.box == box_ && p.eta == eta_ &&
+        p.meanDiameter == meanDiameter_)
+        return pairs_;
+    const std::vector<PairImage>& candidates = list.pairs();
+    pairs_.resize(candidates.size());
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+        const PairImage& q = candidates[k];
+        const Vec2<Real> shift = p.box.image(q.n1, q.n2);
+        const Real sigma = p.pairDiameter(q.i, q.j);
+        pairs_[k] = {q.i, q.j, shift.x(), shift.y(), sigma, sigma * sigma};
+    }
+    rebuilds_ = list.rebuilds();
+    box_ = p.box;
+    eta_ = p.eta;
+    meanDiameter_ = p.meanDiameter;
+    return pairs_;
+}
+
+template <class Real>
+Real forcesResolved(const Packing<Real>& p, const std::vector<ResolvedPair<Real>>& pairs,
+                    Vector<Real>& f, Real* virial) {
+    const PowerLawRepulsion<Real> v(p.alpha);
+    f.setZero(p.positions.size());
+    const Real* x = p.positions.data();
+    Real* force = f.data();
+    Real u = 0, w = 0;
+    for (const ResolvedPair<Real>& q : pairs) {
+        // separation(): (r_j - r_i) + (n1 a1 + n2 a2), coordinate by coordinate.
+        const Real dx = (x[2 * q.j] - x[2 * q.i]) + q.shiftX;
+        const Real dy = (x[2 * q.j + 1] - x[2 * q.i + 1]) + q.shiftY;
+        const Real r2 = dx * dx + dy * dy;
+        if (!(r2 < q.sigma2))
+            continue;
+        const Real r = std::sqrt(r2);
+        Real e = 0, ur = 0, xa1 = 0;
+        v.forceTerms(r, q.sigma, e, ur, &xa1);
+        u += e;
+        const Real s = ur / r; // dU/dd = (ur / r) d
+        const Real gx = s * dx, gy = s * dy;
+        force[2 * q.i] += gx;
+        force[2 * q.i + 1] += gy;
+        force[2 * q.j] -= gx;
+        force[2 * q.j + 1] -= gy;
+        if (virial)
+            w += xa1 * r / q.sigma;
+    }
+    if (virial)
+        *virial = w;
+    return u;
+}
+
+template <class Real>
 SparseMatrix<Real> hessianOf(const std::vector<Contact<Real>>& contacts, Real alpha, int n) {
     const PowerLawRepulsion<Real> v(alpha);
     std::vector<Eigen::Triplet<Real>> t;
@@ -129,6 +183,9 @@ double forceBalanceFloor(const Packing<Real>& p) {
     template R energyOf(const std::vector<Contact<R>>&, R);                                        \
     template R forcesAmong(const Packing<R>&, const std::vector<PairImage>&, Vector<R>&, R*);      \
     template R forcesOf(const std::vector<Contact<R>>&, R, int, Vector<R>&);                       \
+    template class PairTable<R>;                                                                   \
+    template R forcesResolved(const Packing<R>&, const std::vector<ResolvedPair<R>>&, Vector<R>&,  \
+                              R*);                                                                 \
     template SparseMatrix<R> hessianOf(const std::vector<Contact<R>>&, R, int);                    \
     template R forceBalance(const Vector<R>&);                                                     \
     template double forceBalanceFloor(const Packing<R>&);                                          \

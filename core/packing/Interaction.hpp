@@ -38,22 +38,56 @@ Real virialPressure(const std::vector<Contact<Real>>& contacts, Real alpha, Real
 template <class Real>
 double forceBalanceFloor(const Packing<Real>& p);
 
+/// A candidate pair image resolved for one box and one set of diameters: its lattice shift
+/// n1 a1 + n2 a2 and sigma_ij, computed by the same arithmetic as separation() and
+/// Packing::pairDiameter(), so that the force loop gives the same digits as forcesAmong().
+template <class Real>
+struct ResolvedPair {
+    int i = 0, j = 0;
+    Real shiftX = 0, shiftY = 0;
+    Real sigma = 0, sigma2 = 0; ///< sigma_ij and sigma_ij^2
+};
+
+/// The candidate pairs of a neighbour list, resolved (ResolvedPair) and kept until the list is
+/// rebuilt or the box or the diameters change: a force call then reads one contiguous array and
+/// computes no image, no diameter and allocates nothing.
+template <class Real>
+class PairTable {
+public:
+    const std::vector<ResolvedPair<Real>>& resolve(const Packing<Real>& p,
+                                                   const NeighborList<Real>& list);
+
+private:
+    std::vector<ResolvedPair<Real>> pairs_;
+    int rebuilds_ = -1;
+    Box<Real> box_;
+    Real eta_ = 0, meanDiameter_ = 0;
+};
+
+/// forcesAmong() over a resolved table: the same arithmetic in the same order, so the same digits.
+template <class Real>
+Real forcesResolved(const Packing<Real>& p, const std::vector<ResolvedPair<Real>>& pairs,
+                    Vector<Real>& f, Real* virial = nullptr);
+
 template <class Real>
 class Interaction {
 public:
-    explicit Interaction(Real skin = Real(0.1)) : neighbors_(skin) {}
+    /// skin: the Verlet skin of the neighbour list. Results do not depend on it (every contact is
+    /// in the list whatever the skin); 0.3 <sigma> (LAMMPS's usual "neighbor 0.3") rebuilds the
+    /// list about a fifth as often as 0.1 from a random start, for about 25 % more candidates.
+    explicit Interaction(Real skin = Real(0.3)) : neighbors_(skin) {}
 
     std::vector<Contact<Real>> contacts(const Packing<Real>& p) {
         return contactsAmong(p, neighbors_.update(p));
     }
     Real energy(const Packing<Real>& p) { return energyOf(contacts(p), p.alpha); }
     Real forces(const Packing<Real>& p, Vector<Real>& f) {
-        return forcesAmong(p, neighbors_.update(p), f);
+        return forcesResolved(p, resolved(p), f);
     }
     /// Forces and the virial pressure p = -dU/dA together (one pass over the pairs).
     Real forces(const Packing<Real>& p, Vector<Real>& f, Real& pressure) {
         Real virial = 0;
-        const Real u = forcesAmong(p, neighbors_.update(p), f, &virial);
+        const Real u = forcesResolved(p, resolved(p), f, &virial);
         pressure = virial / (Real(2) * p.box.area());
         return u;
     }
@@ -63,7 +97,13 @@ public:
     NeighborList<Real>& neighbors() { return neighbors_; }
 
 private:
+    const std::vector<ResolvedPair<Real>>& resolved(const Packing<Real>& p) {
+        neighbors_.update(p);
+        return table_.resolve(p, neighbors_);
+    }
+
     NeighborList<Real> neighbors_;
+    PairTable<Real> table_;
 };
 
 } // namespace jamscope

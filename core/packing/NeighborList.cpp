@@ -258,12 +258,19 @@ bool NeighborList<Real>::valid(const Packing<Real>& p) const {
     if (!built_ || p.positions.size() != reference_.size() || p.delta.size() != delta_.size() ||
         p.delta != delta_)
         return false;
-    const Mat2<Real> F = cellMatrix(p.box) * cellMatrix(box_).inverse();
-    const Real smin = smallestSingularValue(F);
+    // The box unchanged (every step of a minimization at fixed phi): F = I, u_i = r_i - r_i,ref.
+    const bool sameBox = p.box == box_;
+    const Mat2<Real> F = sameBox ? Mat2<Real>::Identity()
+                                 : Mat2<Real>(cellMatrix(p.box) * cellMatrix(box_).inverse());
+    const Real smin = sameBox ? Real(1) : smallestSingularValue(F);
+    const Real f00 = F(0, 0), f01 = F(0, 1), f10 = F(1, 0), f11 = F(1, 1);
+    const Real* r = p.positions.data();
+    const Real* ref = reference_.data();
     Real worst = 0;
-    for (int i = 0; i < p.size(); ++i) {
-        const Vec2<Real> u = p.position(i) - F * reference_.template segment<2>(2 * i);
-        worst = std::max(worst, u.squaredNorm());
+    for (int k = 0; k < 2 * p.size(); k += 2) {
+        const Real ux = r[k] - (f00 * ref[k] + f01 * ref[k + 1]);
+        const Real uy = r[k + 1] - (f10 * ref[k] + f11 * ref[k + 1]);
+        worst = std::max(worst, ux * ux + uy * uy);
     }
     Real grow = 0;
     if (p.eta != eta_ || p.meanDiameter != meanDiameter_)

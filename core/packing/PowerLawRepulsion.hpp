@@ -53,14 +53,19 @@ public:
 
     /// The energy and dU/dr alone, for the force loop: the same arithmetic as evaluate(), so the
     /// same digits. Only valid for r < sigma; zero otherwise.
-    void forceTerms(Real r, Real sigma, Real& u, Real& ur) const {
+    /// If factor is given it receives forceFactor(1 - r/sigma), for the virial.
+    void forceTerms(Real r, Real sigma, Real& u, Real& ur, Real* factor = nullptr) const {
         u = ur = 0;
         if (!(r < sigma))
             return;
         const Real x = Real(1) - r / sigma;
         const Real xa1 = forceFactor(x);
-        u = xa1 * x / alpha_;
+        // x / 2 and x * 0.5 are the same number (a power of two): the multiplication spares the
+        // division of the linear springs.
+        u = linear_ ? xa1 * x * Real(0.5) : xa1 * x / alpha_;
         ur = -xa1 / sigma;
+        if (factor)
+            *factor = xa1;
     }
 
     Real energy(Real r, Real sigma) const {

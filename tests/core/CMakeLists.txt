@@ -1,7 +1,8 @@
 jamscope_add_test(test_io test_io.cpp)
 # test_io builds malformed HDF5 files by hand.
 target_include_directories(test_io PRIVATE ${HDF5_INCLUDE_DIRS})
-jamscope_add_test(test_minimizer test_minimizer.cpp)
+jamscope_add_test(test_minimizer test_minimizer.cpp RandomStart.hpp)
+jamscope_add_test(test_fire test_fire.cpp RandomStart.hpp)
 jamscope_add_test(test_linear_response test_linear_response.cpp)
 jamscope_add_test(test_interaction test_interaction.cpp Fixtures.hpp)
 set_target_properties(test_interaction PROPERTIES AUTOMOC ON)

@@ -253,7 +253,44 @@ class TestInteraction : public QObject {
         }
     }
 
+    // The force call's resolved pair table (PairTable, forcesResolved) gives the same digits as the
+    // contact list (forcesOf(contactsAmong(...))) and the pair-image loop (forcesAmong), energy and
+    // virial included, also after the box and the diameters change under a kept neighbour list (the
+    // table is resolved again) and after a rebuild.
+    template <class Real>
+    void checkResolvedForcesBitForBit() {
+        Packing<Real> p = configuration<Real>();
+        Interaction<Real> interaction;
+        for (int change = 0; change < 4; ++change) {
+            if (change == 1)
+                p.box.gamma += Real(1e-7); // kept list, new image shifts
+            if (change == 2)
+                p.eta += Real(1e-7); // kept list, new diameters
+            if (change == 3)
+                p.positions[0] += Real(0.2); // beyond the skin: rebuilt
+            Vector<Real> f, g, h;
+            Real pressure = 0, virial = 0;
+            const Real u = interaction.forces(p, f, pressure);
+            const auto& candidates = interaction.neighbors().pairs();
+            const Real v = forcesOf(contactsAmong(p, candidates), p.alpha, p.size(), g);
+            const Real w = forcesAmong(p, candidates, h, &virial);
+            QVERIFY(f == g && f == h);
+            QCOMPARE(u, v);
+            QCOMPARE(u, w);
+            QCOMPARE(pressure, virialPressure(contactsAmong(p, candidates), p.alpha, p.box.area()));
+            QCOMPARE(pressure, virial / (Real(2) * p.box.area()));
+        }
+        QCOMPARE(interaction.neighbors().rebuilds(), 2);
+    }
+
 private slots:
+    void resolvedForcesBitForBit_data() { configurations(true); }
+    void resolvedForcesBitForBit() {
+        QFETCH(bool, longDouble);
+        longDouble ? checkResolvedForcesBitForBit<long double>()
+                   : checkResolvedForcesBitForBit<double>();
+    }
+
     void pairTerms_data() {
         QTest::addColumn<double>("alpha");
         QTest::addColumn<double>("overlap");

@@ -1,6 +1,7 @@
 // Minimization and the jamming generator: the paper's stopping rule sum_i |f_i| < 1e-14 (Sec. II),
 // the precision floors of DESIGN.md section 2, and every failure reported as a status.
 #include "Error.hpp"
+#include "RandomStart.hpp"
 #include "generation/HexagonalCrystal.hpp"
 #include "generation/JammingGenerator.hpp"
 #include "minimization/Minimizer.hpp"
@@ -11,6 +12,7 @@
 #include <random>
 
 using namespace jamscope;
+using jamscope::fixtures::randomBidisperse;
 
 namespace {
 QString name(MinimizationStatus s) {
@@ -38,23 +40,6 @@ MinimizationReport minimizeToPaperTolerance(Packing<double>& p) {
     MinimizerSettings s;
     s.tolerance = 1e-14;
     return minimize(p, s);
-}
-
-// The LAMMPS-style benchmark start (issue 10): a bidisperse 50:50 packing, diameter ratio 1.4
-// (sigma = 1 -/+ eta/2 with eta = 1/3), at phi = 0.86, disks placed uniformly at random.
-template <class Real>
-Packing<Real> randomBidisperse(int n, std::uint64_t seed) {
-    Packing<Real> p;
-    p.eta = Real(1) / Real(3);
-    p.delta.resize(n);
-    for (int i = 0; i < n; ++i)
-        p.delta[i] = i < n / 2 ? Real(-0.5) : Real(0.5);
-    p.box.Lx = p.box.Ly = std::sqrt(p.diskArea() / Real(0.86));
-    std::mt19937_64 rng(seed);
-    p.positions.resize(2 * n);
-    for (int k = 0; k < 2 * n; ++k)
-        p.positions[k] = Real((rng() >> 11) * 0x1.0p-53) * p.box.Lx;
-    return p;
 }
 
 } // namespace
@@ -164,13 +149,24 @@ private slots:
 
     // From a random start (overlaps up to complete), minimize() reaches the paper's 1e-14 in
     // long double and stops at the floor in double (N L eps / 2 = 5.7e-14 at N = 64), each with
-    // the status that says so, in a stable jammed minimum.
+    // the status that says so, in a stable jammed minimum; with the FIRE of 2006 and the default
+    // hand-over, and with FIRE 2.0 (Guenole et al. 2020) and a hand-over 1e4 times earlier.
+    void randomStartReachesTheToleranceInBothPrecisions_data() {
+        QTest::addColumn<bool>("fire2");
+        QTest::newRow("FIRE") << false;
+        QTest::newRow("FIRE 2.0, early Newton") << true;
+    }
     void randomStartReachesTheToleranceInBothPrecisions() {
-        auto check = [](auto zero, MinimizationStatus expected) {
+        QFETCH(bool, fire2);
+        auto check = [fire2](auto zero, MinimizationStatus expected) {
             using Real = decltype(zero);
             Packing<Real> p = randomBidisperse<Real>(64, 5);
             MinimizerSettings s;
             s.tolerance = 1e-14;
+            if (fire2) {
+                s.fire = FireParameters::fire2();
+                s.newtonSwitch = 1e-3;
+            }
             const MinimizationReport r = minimize(p, s);
             QCOMPARE(name(r.status), name(expected));
             const Measurement<Real> m = measure(p);
