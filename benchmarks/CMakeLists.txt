@@ -23,3 +23,9 @@ endif()
 # the located lines against a grid twice as fine (docs/benchmarks.md).
 add_executable(jamscope-bench-landscape bench_landscape.cpp)
 target_link_libraries(jamscope-bench-landscape PRIVATE jamscope_core)
+
+# jamscope-bench-threads: the force call serial and split over threads (docs/benchmarks.md,
+# "Threads").
+find_package(Threads REQUIRED)
+add_executable(jamscope-bench-threads bench_threads.cpp)
+target_link_libraries(jamscope-bench-threads PRIVATE jamscope_core Threads::Threads)

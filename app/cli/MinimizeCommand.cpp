@@ -73,7 +73,7 @@ int minimizeFile(Arguments& a, const std::string& in, const PackingReadOptions& 
 } // namespace
 
 int minimizeCommand(const std::vector<std::string>& args) {
-    Arguments a("minimize", args, {"json", "no-newton", "help", "h"});
+    Arguments a("minimize", args, {"json", "no-newton", "fire2", "help", "h"});
     if (a.flag("help") || a.flag("h")) {
         std::cout << help << '\n' << inputOptionsHelp;
         return Ok;

@@ -150,6 +150,13 @@ private slots:
         QVERIFY(o.value("force_balance").toDouble() < 1e-13);
         QVERIFY(o.contains("fire_steps") && o.contains("newton_steps") && o.contains("seconds"));
         QVERIFY(QFile::exists(out));
+        // FIRE 2.0 and an early hand-over (docs/benchmarks.md, Generation) reach the same
+        // tolerance; a bad hand-over is refused as bad input.
+        const Run f = cli({"minimize", in, "-o", out, "--json", "--tol", "1e-13", "--fire2",
+                           "--newton-switch", "1e-3"});
+        QVERIFY2(f.code == 0, qPrintable(f.err));
+        QCOMPARE(json(f).value("status").toString(), QString("converged"));
+        QCOMPARE(cli({"minimize", in, "-o", out, "--newton-switch", "-1"}).code, 2);
     }
 
     void notConvergedIsExitThree() {
