@@ -73,8 +73,8 @@ template <class Real>
 class Interaction {
 public:
     /// skin: the Verlet skin of the neighbour list. Results do not depend on it (every contact is
-    /// in the list whatever the skin); 0.3 <sigma> (LAMMPS's usual "neighbor 0.3") rebuilds the
-    /// list about a fifth as often as 0.1 from a random start, for about 25 % more candidates.
+    /// in the list whatever the skin); 0.3 <sigma> (LAMMPS's "neighbor 0.3") rebuilds it 3-4x less
+    /// often than 0.1 from a random start (docs/benchmarks.md), for 13 % more candidates.
     explicit Interaction(Real skin = Real(0.3)) : neighbors_(skin) {}
 
     std::vector<Contact<Real>> contacts(const Packing<Real>& p) {
