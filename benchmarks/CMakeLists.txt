@@ -32,3 +32,9 @@ target_link_libraries(jamscope-bench-scaling PRIVATE jamscope_core)
 # jamscope-bench-session: CPU time of the app's Step (one Session::advance each) against a Run.
 add_executable(jamscope-bench-session bench_session.cpp)
 target_link_libraries(jamscope-bench-session PRIVATE jamscope_core)
+
+# jamscope-bench-threads: the force call serial and split over threads (docs/benchmarks.md,
+# "Threads").
+find_package(Threads REQUIRED)
+add_executable(jamscope-bench-threads bench_threads.cpp)
+target_link_libraries(jamscope-bench-threads PRIVATE jamscope_core Threads::Threads)
