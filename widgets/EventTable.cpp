@@ -52,7 +52,7 @@ QVariant EventTableModel::data(const QModelIndex& index, int role) const {
         case StrainColumn:
             return QString::number(c.strain, 'g', 10);
         case TypeColumn:
-            return QString::fromStdString(toString(c.type));
+            return QString::fromStdString(typeLabel(c));
         case AddedColumn:
             return pairsText(c.added);
         case RemovedColumn:

@@ -49,14 +49,14 @@ std::string eventsCsv(Protocol protocol, Ensemble ensemble,
         out, {"step", "strain", "bracket_low", "bracket_high", "type",
               ensemble == Ensemble::FixedPressure ? "delta_enthalpy_H" : "delta_potential_energy_U",
               "delta_" + measureName(protocol) + "_modulus", "displacement_excess", "added",
-              "removed", "added_pairs", "removed_pairs"});
+              "removed", "added_pairs", "removed_pairs", "jamming"});
     using text::number;
     for (const ContactChange& e : events)
-        appendRow(out,
-                  {std::to_string(e.stepIndex), number(e.strain), number(e.bracketLow),
-                   number(e.bracketHigh), toString(e.type), number(e.dEnergy), number(e.dModulus),
-                   number(e.displacementExcess), std::to_string(e.added.size()),
-                   std::to_string(e.removed.size()), pairsText(e.added), pairsText(e.removed)});
+        appendRow(out, {std::to_string(e.stepIndex), number(e.strain), number(e.bracketLow),
+                        number(e.bracketHigh), toString(e.type), number(e.dEnergy),
+                        number(e.dModulus), number(e.displacementExcess),
+                        std::to_string(e.added.size()), std::to_string(e.removed.size()),
+                        pairsText(e.added), pairsText(e.removed), toString(e.jamming)});
     return out;
 }
 

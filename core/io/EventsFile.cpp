@@ -28,6 +28,7 @@ std::string eventsJson(const std::vector<ContactChange>& events) {
         o.number("strain", e.strain)
             .raw("bracket", "[" + jsonNumber(e.bracketLow) + ", " + jsonNumber(e.bracketHigh) + "]")
             .text("type", toString(e.type))
+            .text("jamming", toString(e.jamming))
             .raw("added", pairs(e.added, false))
             .raw("removed", pairs(e.removed, false))
             .raw("added_images", pairs(e.added, true))

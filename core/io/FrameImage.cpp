@@ -67,6 +67,7 @@ struct EventRow {
     double dEnergy = 0, dModulus = 0, displacementExcess = 0;
     int stepIndex = 0;
     int added = 0, removed = 0;
+    int jamming = 0;
 };
 
 static_assert(std::is_standard_layout_v<FrameContact> && std::is_standard_layout_v<PairImage>,
@@ -114,7 +115,8 @@ Datatype eventType() {
                      {"displacement_excess", offsetof(E, displacementExcess), H5T_NATIVE_DOUBLE},
                      {"step_index", offsetof(E, stepIndex), H5T_NATIVE_INT},
                      {"added", offsetof(E, added), H5T_NATIVE_INT},
-                     {"removed", offsetof(E, removed), H5T_NATIVE_INT}});
+                     {"removed", offsetof(E, removed), H5T_NATIVE_INT},
+                     {"jamming", offsetof(E, jamming), H5T_NATIVE_INT}});
 }
 
 Datatype pairType() {
@@ -156,7 +158,8 @@ void writeEvents(hid_t file, const std::vector<ContactChange>& events) {
     for (const ContactChange& e : events) {
         rows.push_back({e.strain, e.bracketLow, e.bracketHigh, static_cast<int>(e.type), e.dEnergy,
                         e.dModulus, e.displacementExcess, e.stepIndex,
-                        static_cast<int>(e.added.size()), static_cast<int>(e.removed.size())});
+                        static_cast<int>(e.added.size()), static_cast<int>(e.removed.size()),
+                        static_cast<int>(e.jamming)});
         added.insert(added.end(), e.added.begin(), e.added.end());
         removed.insert(removed.end(), e.removed.begin(), e.removed.end());
     }
@@ -273,6 +276,8 @@ std::vector<ContactChange> readEvents(hid_t file) {
     for (const EventRow& row : rows) {
         if (row.type < 0 || row.type > static_cast<int>(ChangeType::Jump))
             throw Error("events: type " + std::to_string(row.type) + " is out of range");
+        if (row.jamming < 0 || row.jamming > static_cast<int>(JammingChange::Unjamming))
+            throw Error("events: jamming " + std::to_string(row.jamming) + " is out of range");
         if (row.added < 0 || row.removed < 0 || added.size() - a < std::size_t(row.added) ||
             removed.size() - r < std::size_t(row.removed))
             throw Error("events: the pair counts do not match event_added and event_removed");
@@ -281,6 +286,7 @@ std::vector<ContactChange> readEvents(hid_t file) {
         e.bracketLow = row.bracketLow;
         e.bracketHigh = row.bracketHigh;
         e.type = static_cast<ChangeType>(row.type);
+        e.jamming = static_cast<JammingChange>(row.jamming);
         e.dEnergy = row.dEnergy;
         e.dModulus = row.dModulus;
         e.displacementExcess = row.displacementExcess;

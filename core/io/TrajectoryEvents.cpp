@@ -109,7 +109,7 @@ void writeEvents(hid_t file, const std::vector<ContactChange>& events) {
         return;
     const hsize_t E = events.size();
     std::vector<double> strain, bracket, dEnergy, dModulus, excess;
-    std::vector<int> step, added, removed;
+    std::vector<int> step, added, removed, jamming;
     std::size_t width = 1;
     for (const ContactChange& e : events) {
         strain.push_back(e.strain);
@@ -120,6 +120,7 @@ void writeEvents(hid_t file, const std::vector<ContactChange>& events) {
         step.push_back(e.stepIndex);
         added.push_back(static_cast<int>(e.added.size()));
         removed.push_back(static_cast<int>(e.removed.size()));
+        jamming.push_back(static_cast<int>(e.jamming));
         width = std::max(width, toString(e.type).size() + 1);
     }
     writeColumn(g, "strain", strain, {E});
@@ -130,6 +131,7 @@ void writeEvents(hid_t file, const std::vector<ContactChange>& events) {
     writeColumn(g, "step", step, {E});
     writeColumn(g, "added_count", added, {E});
     writeColumn(g, "removed_count", removed, {E});
+    writeColumn(g, "jamming", jamming, {E});
     const std::vector<int> addedPairs = pairTable(events, &ContactChange::added);
     const std::vector<int> removedPairs = pairTable(events, &ContactChange::removed);
     writeColumn(g, "added", addedPairs, {addedPairs.size() / 4, 4});
@@ -166,6 +168,10 @@ std::optional<std::vector<ContactChange>> readEvents(const Source& s, std::size_
     const auto addedCount = readColumn<int>(s, "added_count", {E});
     const auto removedCount = readColumn<int>(s, "removed_count", {E});
     const auto types = readTypes(s, E);
+    // Absent in files written before it was stored: no change to or from an unjammed state known.
+    const auto jamming = hdf5::exists(s.file, std::string(kEvents) + "/jamming")
+                             ? readColumn<int>(s, "jamming", {E})
+                             : std::vector<int>(E, 0);
     // The pair tables' lengths follow from the counts, summed without overflow.
     hsize_t addedRows = 0, removedRows = 0;
     for (hsize_t k = 0; k < E; ++k) {
@@ -202,6 +208,10 @@ std::optional<std::vector<ContactChange>> readEvents(const Source& s, std::size_
                             " is not a frame reached by a step (1 to " +
                             std::to_string(frames - 1) + ")");
         e.stepIndex = step[k];
+        if (jamming[k] < 0 || jamming[k] > static_cast<int>(JammingChange::Unjamming))
+            bad(s.path, event + ": jamming " + std::to_string(jamming[k]) +
+                            " is not 0 (none), 1 (onset) or 2 (unjamming)");
+        e.jamming = static_cast<JammingChange>(jamming[k]);
         e.added = pairsOf(s, added, addedRow, addedCount[k], disks, "added", k);
         e.removed = pairsOf(s, removed, removedRow, removedCount[k], disks, "removed", k);
     }

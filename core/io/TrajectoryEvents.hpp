@@ -12,6 +12,8 @@
 //     displacement_excess      [E] double (docs/events.md)
 //     step                     [E] int, the frame reached by the step in which it happened
 //     added_count, removed_count  [E] int, how many pairs each event adds and removes
+//     jamming                  [E] int, 0 none, 1 jamming onset, 2 unjamming (a change from or
+//                              to an unjammed state); absent in older files (read as 0)
 //     added, removed           [A][4], [R][4] int (i, j, n1, n2): the pairs of every event one
 //                              after the other, in event order (absent when A or R is 0)
 //

@@ -122,10 +122,11 @@ void findBoundaries(const Landscape<Real>& ls, LandscapeAnalysis& a) {
                     b.position = phis.value(k) + phis.step / 2;
                     phiBoundary(ls.columns[j], k, b);
                     // Compressed from an unjammed cell into a jammed one, the column crosses the
-                    // jamming onset: p rises continuously from zero. The unjammed side has no
-                    // loaded disk whose position the change could make discontinuous, so the
-                    // classifier's fallback to the jammed side's disks (which come from anywhere
-                    // in their cages) says nothing here; the onset is not a jump change.
+                    // jamming onset: p rises continuously from zero, and the edge is the jamming
+                    // line. The classifier types most onsets point (docs/events.md), but not all:
+                    // in the gamma-phi preset the onset comes out a jump on 181 of the 700 such
+                    // edges, where the first jammed network changes again at the same phi
+                    // (0 -> 5 -> 1, U ~ 1e-21), and 140 of them hold a jump after it.
                     if (here == kUnjammed && up != kUnjammed)
                         b.type = ChangeType::Point;
                     a.boundaries.push_back(b);

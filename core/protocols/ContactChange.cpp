@@ -1,11 +1,36 @@
 #include "protocols/ContactChange.hpp"
 #include <algorithm>
+#include <cmath>
 #include <iterator>
 
 namespace jamscope {
 
 std::string toString(ChangeType t) {
     return t == ChangeType::Point ? "point" : "jump";
+}
+
+std::string toString(JammingChange j) {
+    switch (j) {
+    case JammingChange::Onset:
+        return "onset";
+    case JammingChange::Unjamming:
+        return "unjamming";
+    case JammingChange::None:
+        break;
+    }
+    return "none";
+}
+
+std::string typeLabel(const ContactChange& c) {
+    switch (c.jamming) {
+    case JammingChange::Onset:
+        return toString(c.type) + " (jamming onset)";
+    case JammingChange::Unjamming:
+        return toString(c.type) + " (unjamming)";
+    case JammingChange::None:
+        break;
+    }
+    return toString(c.type);
 }
 
 void networkDifference(const std::vector<PairImage>& a, const std::vector<PairImage>& b,
@@ -21,9 +46,9 @@ namespace {
 /// The disks whose positions are defined by force balance on both sides: non-rattlers in a and in
 /// b. A rattler sits anywhere in its cage (the minimizer leaves it where it stopped), so the
 /// motion of a disk that is a rattler on one side, captured or released at the change, says
-/// nothing about the continuity of the packing. Only where no disk carries load on both sides (a
-/// change to or from an unjammed state) are the disks loaded on either side used: the jammed
-/// side's disks then show whether the packing unjammed continuously or by a rearrangement.
+/// nothing about the continuity of the packing. Only where no disk carries load on both sides are
+/// the disks loaded on either side used; for a change to or from an unjammed state that result is
+/// only reported (the unjammed side's positions are arbitrary) and onsetExcess classifies it.
 std::vector<int> backboneOfBoth(const std::vector<char>& ra, const std::vector<char>& rb) {
     std::vector<int> both, either;
     for (std::size_t i = 0; i < ra.size(); ++i) {
@@ -124,6 +149,27 @@ double overlapExcess(const Packing<Real>& b, const StateRecord<Real>& ra,
     return static_cast<double>(worst / b.meanDiameter);
 }
 
+/// A change between the jammed state j (record rj) and an unjammed one, across a bracket of width
+/// w: the largest excess of j's backbone overlaps over their rate times the width,
+/// max_c max(h_c - w |dh_c/dq|, 0), in units of <sigma> (see ContactChange.hpp). It is O(w^2) when
+/// the overlaps grow from zero inside the bracket (a continuous onset) and about h_c when a
+/// jammed state with finite stress unjams at once. The bound uses |dh_c/dq|, not the signed
+/// extrapolation: a contact of j that is about to open again (another change within 1e-10 of the
+/// onset, where j's linear response no longer holds back to it) has dh_c/dq < 0 and an overlap
+/// that grew from zero all the same (the eta-phi landscape preset has one such onset).
+template <class Real>
+double onsetExcess(const QuasistaticProtocol<Real>& protocol, const Packing<Real>& j,
+                   const StateRecord<Real>& rj, double w) {
+    Real worst = 0;
+    for (const PairImage& q : rj.contactSet) {
+        const auto [g, rate] = protocol.overlapRate(j, rj, q);
+        // g = 1 - r/sigma_ij, so the overlap is sigma_ij g; an unknown rate bounds nothing.
+        const Real bound = std::isfinite(static_cast<double>(rate)) ? Real(w) * std::abs(rate) : 0;
+        worst = std::max(worst, j.pairDiameter(q.i, q.j) * (g - bound));
+    }
+    return static_cast<double>(worst / j.meanDiameter);
+}
+
 /// The largest per-disk residual of the fit, in units of <sigma>.
 template <class Real>
 double largestResidual(const KinkFit<Real>& fit, Real meanDiameter) {
@@ -155,8 +201,18 @@ ContactChange describeChange(const QuasistaticProtocol<Real>& protocol, const Pa
     c.dModulus = static_cast<double>(rb.modulus - ra.modulus);
     const KinkFit<Real> fit = kinkFit(protocol, a, ra, b, rb);
     c.displacementExcess = largestResidual(fit, a.meanDiameter);
-    c.overlapExcess = overlapExcess(b, ra, rb, fit);
     c.overlapScale = meanOverlap(a, ra, b, rb);
+    const bool aJammed = !ra.contactSet.empty(), bJammed = !rb.contactSet.empty();
+    const double width = c.bracketHigh - c.bracketLow;
+    if (aJammed == bJammed)
+        c.overlapExcess = overlapExcess(b, ra, rb, fit);
+    else if (bJammed) {
+        c.jamming = JammingChange::Onset;
+        c.overlapExcess = onsetExcess(protocol, b, rb, width);
+    } else {
+        c.jamming = JammingChange::Unjamming;
+        c.overlapExcess = onsetExcess(protocol, a, ra, width);
+    }
     c.type = c.overlapExcess > jumpFraction * c.overlapScale ? ChangeType::Jump : ChangeType::Point;
     return c;
 }

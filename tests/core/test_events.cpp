@@ -3,6 +3,7 @@
 // (alpha = 5/2); at a jump change U itself jumps. Hyperstatic windows between a contact added and
 // one removed shrink with the pressure (figure WidthHyperstatic).
 #include "ProtocolFixtures.hpp"
+#include "io/EventsFile.hpp"
 #include "io/PackingFile.hpp"
 #include "protocols/Preset.hpp"
 #include <QtTest>
@@ -79,6 +80,17 @@ void compareLocators(const Packing<Real>& start, const ProtocolSpec& spec, RunSe
         qPrintable(QString("%1 vs %2").arg(predicted.minimizations).arg(bisected.minimizations)));
     cost.minimizations += double(predicted.minimizations) - double(predicted.records.size() - 1);
     cost.events += double(predicted.events.size());
+}
+
+// Shears the N = 16 packing p at fixed phi to gamma = `to` in steps of 1e-3: its one change is
+// the unjamming, which removes all 31 contacts.
+ContactChange unjammingUnderShear(const Packing<Real>& p, double to) {
+    QuasistaticProtocol<Real> proto(p, fixtures::spec(Protocol::Shear, Ensemble::FixedPhi));
+    const RunResult<Real> r = runStrain(proto, fixtures::run(to, 1e-3));
+    if (r.events.size() != 1 || r.events.front().jamming != JammingChange::Unjamming ||
+        !r.events.front().added.empty() || r.events.front().removed.size() != 31)
+        throw std::runtime_error("not one unjamming of the 31 contacts");
+    return r.events.front();
 }
 
 } // namespace
@@ -322,6 +334,66 @@ private slots:
                  qPrintable(QString("%1 minimizations for %2 events")
                                 .arg(cost.minimizations)
                                 .arg(cost.events)));
+    }
+
+    // Compressed from below jamming (random unjammed packings of N = 16 at phi = 0.8, seeds 1-3)
+    // through the jamming onset: the first contacts form with overlaps growing from zero, a
+    // point change. No disk carries load on both sides, and the unjammed side's disks are
+    // anywhere in their cages, so the old classifier's fit on the jammed side's disks called
+    // it a jump for some seeds. The jammed side's overlaps extrapolated back to the unjammed
+    // side (docs/events.md) are <= 0; its mean overlap is bounded by the bracket width times
+    // dh/dphi (of order <sigma>).
+    void compressionThroughJammingIsAPointChange() {
+        for (const unsigned seed : {1u, 2u, 3u}) {
+            JammingSpec s;
+            s.n = 16;
+            s.phi = 0.8;
+            s.seed = seed;
+            QuasistaticProtocol<Real> proto(
+                generateJammed<Real>(s).packing,
+                fixtures::spec(Protocol::Compression, Ensemble::FixedPhi));
+            QCOMPARE(proto.record().contacts, 0);
+            const RunResult<Real> r = runStrain(proto, fixtures::run(0.835, 1e-3));
+            QVERIFY(r.stopReason.empty());
+            QVERIFY(!r.events.empty());
+            const ContactChange& onset = r.events.front();
+            QCOMPARE(QString::fromStdString(toString(onset.jamming)), QString("onset"));
+            QVERIFY2(onset.type == ChangeType::Point, qPrintable(QString("seed %1: %2 / %3")
+                                                                     .arg(seed)
+                                                                     .arg(onset.overlapExcess)
+                                                                     .arg(onset.overlapScale)));
+            QVERIFY(onset.removed.empty() && onset.added.size() >= 29);
+            QVERIFY(onset.overlapExcess <= 1e-3 * jumpFraction * onset.overlapScale);
+            QVERIFY(onset.overlapScale > 0);
+            QVERIFY(onset.overlapScale < onset.bracketHigh - onset.bracketLow);
+            for (std::size_t k = 1; k < r.events.size(); ++k)
+                QCOMPARE(QString::fromStdString(toString(r.events[k].jamming)), QString("none"));
+            // As the events file and the app's event table name it.
+            QCOMPARE(QString::fromStdString(typeLabel(onset)), QString("point (jamming onset)"));
+            const std::string json = eventsJson({onset});
+            QVERIFY(json.find("\"type\": \"point\"") != std::string::npos);
+            QVERIFY(json.find("\"jamming\": \"onset\"") != std::string::npos);
+        }
+    }
+
+    // Shear at fixed phi unjams the N = 16 packing (seed 5, generated at p = 1e-5) by a
+    // rearrangement near gamma = 0.0039: from a jammed state with finite stress (dU = -1e-7)
+    // into an unjammed one, a discontinuity of Sigma and a jump. Seed 1 unjams continuously
+    // (its pressure falls to zero with all its contacts), a point change.
+    void shearUnjammingAtFixedPhi() {
+        const ContactChange e = unjammingUnderShear(fixtures::jammed(1e-5), 0.005);
+        QCOMPARE(name(e.type), QString("jump"));
+        QVERIFY(e.overlapExcess > 10 * jumpFraction * e.overlapScale);
+        QVERIFY(e.dEnergy < -1e-8);
+
+        JammingSpec s;
+        s.n = 16;
+        s.pressure = 1e-5;
+        s.seed = 1;
+        const ContactChange f = unjammingUnderShear(generateJammed<Real>(s).packing, 0.007);
+        QCOMPARE(name(f.type), QString("point"));
+        QVERIFY(f.overlapExcess <= 1e-3 * jumpFraction * f.overlapScale);
+        QVERIFY(std::abs(f.dEnergy) < 1e-18);
     }
 
     // The hexagonal crystal becomes a disordered crystal through point changes only (Sec. III F).

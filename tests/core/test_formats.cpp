@@ -420,7 +420,7 @@ private slots:
         QCOMPARE(rows[0], std::string("step,strain,bracket_low,bracket_high,type,"
                                       "delta_potential_energy_U,delta_shear_modulus,"
                                       "displacement_excess,added,removed,added_pairs,"
-                                      "removed_pairs"));
+                                      "removed_pairs,jamming"));
         const ContactChange& e = s.run.events[0];
         const std::vector<std::string> cells = splitCells(rows[1]);
         QCOMPARE(parsed<int>(cells[0]), e.stepIndex);
