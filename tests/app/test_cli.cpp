@@ -175,6 +175,28 @@ private slots:
         QVERIFY(m.value("rattlers").toInt() < 64);
     }
 
+    // A pressure target the precision cannot resolve is missed honestly: at p = 1e-14 the
+    // overlaps of N = 16 (about p <sigma>) are only a few rounding units eps L ~ 1e-15 of double
+    // positions, so p comes out within a few per cent, not 1e-3 (seeds 1-3 miss by 0.7 %, 0.4 %,
+    // 7 %). Exit 3 with the reached value, the output written; long double reaches it.
+    void missedPressureTargetIsExit3() {
+        const QString out = path("p14.h5");
+        const QStringList args{"generate", "--n", "16", "--seed", "1", "--pressure", "1e-14"};
+        const Run r = cli(args + QStringList{"--precision", "double", "-o", out, "--json"});
+        QCOMPARE(r.code, 3);
+        QVERIFY(!json(r).value("target_reached").toBool());
+        const double reached = json(r).value("pressure").toDouble();
+        QVERIFY2(std::abs(reached / 1e-14 - 1) > 1e-3 && std::abs(reached / 1e-14 - 1) < 0.2,
+                 qPrintable(QString::number(reached)));
+        const QString said = QString("generate: the final state has p = %1, not within 1e-3 of the "
+                                     "target 1e-14 (output written)")
+                                 .arg(QString::number(reached, 'g', 6));
+        QVERIFY2(r.err.contains(said), qPrintable(r.err + " / " + said));
+        QVERIFY(QFile::exists(out));
+        const Run l = cli(args + QStringList{"--precision", "long", "-o", path("p14l.h5")});
+        QVERIFY2(l.code == 0, qPrintable(l.err));
+    }
+
     // alpha = 1.5 used to hang. Without --tol the rounding floor that weak contacts set is
     // accepted (exit 0, status precision-floor); an explicit --tol below it is exit 3.
     void softExponentGenerates() {

@@ -79,6 +79,20 @@ private slots:
         checkOnTarget(r, 1e-7);
     }
 
+    // A target the precision cannot resolve is reported as missed, not as reached: at p = 1e-14
+    // the overlaps of N = 16 (about p <sigma> for alpha = 2) are a few rounding units eps L ~
+    // 1e-15 of double positions, so the enthalpy relaxation at p_t ends a few per cent off
+    // (targetReached false: the CLI's exit 3). Long double, 2048 times finer, meets 1e-3.
+    void unresolvedTargetIsReportedMissed() {
+        const auto d = generateJammed<double>(pressureSpec(16, 1e-14, 1));
+        QVERIFY(!d.targetReached);
+        const double miss = std::abs(d.pressure / 1e-14 - 1);
+        QVERIFY2(miss > 1e-3 && miss < 0.2, qPrintable(QString::number(d.pressure)));
+        const auto l = generateJammed<long double>(pressureSpec(16, 1e-14, 1));
+        QVERIFY(l.targetReached);
+        checkOnTarget(l, 1e-14);
+    }
+
     void everyExponentAboveOne_data() {
         QTest::addColumn<int>("n");
         QTest::addColumn<double>("alpha");
