@@ -5,7 +5,6 @@
 #include "generation/JammingGenerator.hpp"
 #include "io/PackingFile.hpp"
 #include "io/TrajectoryFile.hpp"
-#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <algorithm>
@@ -15,6 +14,30 @@
 using namespace jamscope;
 
 namespace {
+
+// A signal spy for signals the engine thread emits: QSignalSpy connects directly, so it would
+// append in the engine thread while the test thread reads it (a data race). This spy lives in the
+// test thread and receives through a queued connection, so every call is appended here, while
+// the test's QTest::qWaitFor spins this thread's event loop.
+template <class Sender, class... Args>
+class QueuedSpy : public QObject {
+public:
+    QueuedSpy(Sender* sender, void (Sender::*signal)(Args...)) {
+        connect(
+            sender, signal, this,
+            [this](Args... args) {
+                calls_.append(QVariantList{QVariant::fromValue(std::decay_t<Args>(args))...});
+            },
+            Qt::QueuedConnection);
+    }
+    qsizetype count() const { return calls_.size(); }
+    const QVariantList& first() const { return calls_.first(); }
+    const QVariantList& last() const { return calls_.last(); }
+    void clear() { calls_.clear(); }
+
+private:
+    QList<QVariantList> calls_;
+};
 
 SessionSettings shear(double step) {
     SessionSettings s;
@@ -26,7 +49,7 @@ SessionSettings shear(double step) {
 // Loads a preset and then sets its step size (a preset brings its own).
 void presetWithStep(Engine& e, const QString& name, double step,
                     Precision precision = Precision::LongDouble) {
-    QSignalSpy loaded(e.worker(), &EngineWorker::presetLoaded);
+    QueuedSpy loaded(e.worker(), &EngineWorker::presetLoaded);
     e.loadPreset(name);
     // Not loaded.wait(): the signal may come before the wait starts.
     QVERIFY(QTest::qWaitFor([&] { return loaded.count() >= 1; }, 60000));
@@ -96,7 +119,7 @@ private slots:
     void stepYieldsExactlyOneFrame() {
         Engine e;
         e.configure(shear(1e-4));
-        QSignalSpy ready(e.worker(), &EngineWorker::frameReady);
+        QueuedSpy ready(e.worker(), &EngineWorker::frameReady);
         e.loadPreset("gamma-pressure");
         // The first frame's signal, which comes just after the frame enters the history: re-arm
         // only after it, or it would count as the step's.
@@ -122,7 +145,7 @@ private slots:
         e.configure(shear(1e-5));
         e.loadPreset("crystal");
         QVERIFY(waitForFrames(e, 1));
-        QSignalSpy busy(e.worker(), &EngineWorker::busyChanged);
+        QueuedSpy busy(e.worker(), &EngineWorker::busyChanged);
         e.run();
         QVERIFY(waitForFrames(e, 20));
         const auto t0 = std::chrono::steady_clock::now();
@@ -166,7 +189,7 @@ private slots:
         Engine e;
         presetWithStep(e, "gamma-pressure", 1e-3, Precision::Double);
         QVERIFY(waitForDoubleSession(e));
-        QSignalSpy changed(e.worker(), &EngineWorker::settingsChanged);
+        QueuedSpy changed(e.worker(), &EngineWorker::settingsChanged);
         e.reverse();
         ControlChoices c;
         c.protocol = Protocol::Shear;
@@ -190,7 +213,7 @@ private slots:
         Engine e;
         presetWithStep(e, "gamma-pressure", 1e-3, Precision::Double);
         QVERIFY(waitForDoubleSession(e));
-        QSignalSpy stopped(e.worker(), &EngineWorker::reachedStop);
+        QueuedSpy stopped(e.worker(), &EngineWorker::reachedStop);
         e.run();
         QVERIFY(QTest::qWaitFor([&] { return stopped.count() == 1; }, 60000));
         QVERIFY(QTest::qWaitFor([&] { return !e.worker()->running(); }, 5000));
@@ -247,7 +270,7 @@ private slots:
         e.configure(shear(1e-4));
         e.loadPreset("point");
         QVERIFY(waitForFrames(e, 1));
-        QSignalSpy errors(e.worker(), &EngineWorker::errorOccurred);
+        QueuedSpy errors(e.worker(), &EngineWorker::errorOccurred);
         e.loadPacking(QStringLiteral(JAMSCOPE_TEST_DATA "/does-not-exist.h5"));
         QVERIFY(QTest::qWaitFor([&] { return errors.count() >= 1; }, 10000));
         QCOMPARE(e.worker()->frameCount(), 1L);
@@ -268,7 +291,7 @@ private slots:
         QVERIFY(QTest::qWaitFor([&] { return !e.worker()->running(); }, 60000));
         QTemporaryDir dir;
         const QString path = dir.filePath("session.h5");
-        QSignalSpy messages(e.worker(), &EngineWorker::message);
+        QueuedSpy messages(e.worker(), &EngineWorker::message);
         e.saveSession(path);
         QVERIFY(QTest::qWaitFor([&] { return QFile::exists(path); }, 10000));
         QVERIFY(QTest::qWaitFor([&] { return messages.count() > 0; }, 5000));
@@ -293,7 +316,7 @@ private slots:
     // A budget of one byte: every frame but the last is spilled to disk and read back.
     void aTinyHistoryBudgetSpillsAndReadsBack() {
         Engine e;
-        QSignalSpy errors(e.worker(), &EngineWorker::errorOccurred);
+        QueuedSpy errors(e.worker(), &EngineWorker::errorOccurred);
         e.worker()->setHistoryBudget(1);
         presetWithStep(e, "gamma-pressure", 1e-3, Precision::Double);
         QVERIFY(waitForDoubleSession(e));
@@ -386,7 +409,7 @@ private slots:
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.close();
         Engine e;
-        QSignalSpy errors(e.worker(), &EngineWorker::errorOccurred);
+        QueuedSpy errors(e.worker(), &EngineWorker::errorOccurred);
         e.worker()->setHistoryBudget(1);
         e.worker()->setHistorySpillFolder(file + "/spill");
         presetWithStep(e, "point", 1e-4, Precision::Double);
