@@ -249,13 +249,16 @@ std::string fileImage(const std::string& label, const ProtocolSpec& spec,
         const Group obs = createGroup(f, kObservables);
         for (const auto& [name, member] : doubleObservables<Real>())
             writeElement(f, obs, name,
-                         perFrame([&](std::size_t k) { return run.records[k].*member; }), {F});
+                         perFrame([&, m = member](std::size_t k) { return run.records[k].*m; }),
+                         {F});
         for (const auto& [name, member] : realObservables<Real>())
             writeElement(f, obs, name,
-                         perFrame([&](std::size_t k) { return run.records[k].*member; }), {F});
+                         perFrame([&, m = member](std::size_t k) { return run.records[k].*m; }),
+                         {F});
         for (const auto& [name, member] : intObservables<Real>())
             writeElement(f, obs, name,
-                         perFrame([&](std::size_t k) { return run.records[k].*member; }), {F});
+                         perFrame([&, m = member](std::size_t k) { return run.records[k].*m; }),
+                         {F});
         writeElement(f, obs, "eta", perFrame([&](std::size_t k) { return run.states[k].eta; }),
                      {F});
         writeElement(f, obs, "gamma",
