@@ -50,7 +50,9 @@ cmake --build build-tsan -j"$jobs" --target test_worker
 step "test_worker under ThreadSanitizer"
 # Qt is not built with ThreadSanitizer: tests/tsan.supp names the races reported inside Qt's own
 # code (its atomics and mutexes are invisible to the sanitizer), and only those.
+# Under ThreadSanitizer a test function runs 5-15x slower: on a loaded machine the memory-budget
+# test took longer than Qt Test's default limit of 300 s per function, so the limit is raised.
 TSAN_OPTIONS="suppressions=$root/tests/tsan.supp:halt_on_error=1:second_deadlock_stack=1" \
-  build-tsan/bin/test_worker
+  QTEST_FUNCTION_TIMEOUT=1200000 build-tsan/bin/test_worker
 
 step "every check passed"
