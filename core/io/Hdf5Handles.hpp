@@ -459,35 +459,33 @@ std::vector<T> readAttribute(hid_t attribute, const std::string& name) {
     return values;
 }
 
-/// Reads a string attribute (scalar or 1-D; fixed- or variable-length, as other tools write
-/// either) into one string per element.
-inline std::vector<std::string> readStringAttribute(hid_t attribute, const std::string& name) {
-    const Datatype fileType(H5Aget_type(attribute), "cannot get the type of '" + name + "'");
-    if (H5Tget_class(fileType) != H5T_STRING)
-        throw Error("attribute '" + name + "' is not a string");
-    const std::size_t n = attributeElements(attribute, name);
+/// Reads n strings of fileType, fixed- or variable-length (other tools write either), through
+/// read(memoryType, buffer) (H5Aread or H5Dread); space is the object's dataspace, for releasing
+/// variable-length strings; what names the object in messages ("attribute 'x'").
+template <class Read>
+std::vector<std::string> readStrings(hid_t fileType, hid_t space, std::size_t n,
+                                     const std::string& what, Read read) {
     std::vector<std::string> out;
+    out.reserve(n);
     const htri_t variable = H5Tis_variable_str(fileType);
     if (variable < 0)
-        fail("cannot inspect the string type of '" + name + "'");
+        fail("cannot inspect the string type of " + what);
     if (variable > 0) {
         Datatype memType(H5Tcopy(H5T_C_S1), "cannot create a string type");
         check(H5Tset_size(memType, H5T_VARIABLE), "cannot create a string type");
         std::vector<char*> ptrs(n, nullptr);
-        check(H5Aread(attribute, memType, ptrs.data()), "cannot read attribute '" + name + "'");
+        check(read(memType, ptrs.data()), "cannot read " + what);
         for (char* p : ptrs)
             out.emplace_back(p ? p : "");
-        const Dataspace space(H5Aget_space(attribute), "cannot get a dataspace");
         H5Dvlen_reclaim(memType, space, H5P_DEFAULT, ptrs.data());
         return out;
     }
     const std::size_t width = H5Tget_size(fileType);
     if (width == 0)
-        fail("cannot size the string type of '" + name + "'");
-    Datatype memType(H5Tcopy(H5T_C_S1), "cannot create a string type");
-    check(H5Tset_size(memType, width), "cannot create a string type");
+        fail("cannot size the string type of " + what);
+    const Datatype memType = fixedStringType(width);
     std::vector<char> buffer(width * n, '\0');
-    check(H5Aread(attribute, memType, buffer.data()), "cannot read attribute '" + name + "'");
+    check(read(memType, buffer.data()), "cannot read " + what);
     for (std::size_t i = 0; i < n; ++i) {
         const char* s = buffer.data() + i * width;
         std::size_t len = 0;
@@ -500,6 +498,18 @@ inline std::vector<std::string> readStringAttribute(hid_t attribute, const std::
         out.emplace_back(s, len);
     }
     return out;
+}
+
+/// Reads a string attribute (scalar or 1-D) into one string per element.
+inline std::vector<std::string> readStringAttribute(hid_t attribute, const std::string& name) {
+    const Datatype fileType(H5Aget_type(attribute), "cannot get the type of '" + name + "'");
+    if (H5Tget_class(fileType) != H5T_STRING)
+        throw Error("attribute '" + name + "' is not a string");
+    const std::size_t n = attributeElements(attribute, name);
+    const Dataspace space(H5Aget_space(attribute), "cannot get a dataspace");
+    return readStrings(
+        fileType, space, n, "attribute '" + name + "'",
+        [&](hid_t memType, void* buffer) { return H5Aread(attribute, memType, buffer); });
 }
 
 } // namespace jamscope::hdf5

@@ -400,40 +400,13 @@ std::vector<std::string> readStrings(const Source& s, hid_t dataset, const std::
     using namespace hdf5;
     const Datatype fileType(H5Dget_type(dataset), "cannot get the type of '" + name + "'");
     const std::size_t n = requireStored(dataset, name);
-    std::vector<std::string> out;
-    out.reserve(n);
-    const htri_t variable = H5Tis_variable_str(fileType);
-    if (variable < 0)
-        fail("cannot inspect the string type of '" + name + "'");
-    if (variable > 0) {
-        Datatype memType(H5Tcopy(H5T_C_S1), "cannot create a string type");
-        check(H5Tset_size(memType, H5T_VARIABLE), "cannot create a string type");
-        std::vector<char*> ptrs(n, nullptr);
-        check(H5Dread(dataset, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()),
-              "cannot read dataset '" + name + "'");
-        for (char* p : ptrs)
-            out.emplace_back(p ? p : "");
-        const Dataspace space(H5Dget_space(dataset), "cannot get a dataspace");
-        H5Dvlen_reclaim(memType, space, H5P_DEFAULT, ptrs.data());
-        return out;
-    }
-    const std::size_t width = H5Tget_size(fileType);
-    if (width == 0)
+    if (H5Tis_variable_str(fileType) == 0 && H5Tget_size(fileType) == 0)
         bad(s.path, "cannot size the string type of '" + name + "'");
-    const Datatype memType = fixedStringType(width);
-    std::vector<char> buffer(width * n, '\0');
-    check(H5Dread(dataset, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()),
-          "cannot read dataset '" + name + "'");
-    for (std::size_t i = 0; i < n; ++i) {
-        const char* p = buffer.data() + i * width;
-        std::size_t len = 0;
-        while (len < width && p[len] != '\0')
-            ++len;
-        while (len > 0 && p[len - 1] == ' ') // space-padded (Fortran style)
-            --len;
-        out.emplace_back(p, len);
-    }
-    return out;
+    const Dataspace space(H5Dget_space(dataset), "cannot get a dataspace");
+    return hdf5::readStrings(
+        fileType, space, n, "dataset '" + name + "'", [&](hid_t memType, void* buffer) {
+            return H5Dread(dataset, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer);
+        });
 }
 
 /// The header, and a clear word when a packing file is given where a trajectory belongs.
