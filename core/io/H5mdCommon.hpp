@@ -6,6 +6,7 @@
 #include "Error.hpp"
 #include "Real.hpp"
 #include "io/Hdf5Handles.hpp"
+#include "packing/Packing.hpp"
 
 #include <filesystem>
 #include <string>
@@ -55,6 +56,21 @@ inline std::string takeImage(hdf5::File& f) {
         fail("cannot get the HDF5 file image");
     f.close("cannot close the HDF5 file");
     return image;
+}
+
+/// The packing's parameters as attributes of group, in the order every Jamscope file writes them
+/// (packings and the source packings of landscapes; docs/formats.md).
+template <class Real>
+void writePackingParameters(hid_t group, const Packing<Real>& p) {
+    using namespace hdf5;
+    writeScalarAttribute<Real>(group, "alpha", p.alpha);
+    writeScalarAttribute<Real>(group, "eta", p.eta);
+    writeScalarAttribute<Real>(group, "mean_diameter", p.meanDiameter);
+    writeScalarAttribute<Real>(group, "gamma", p.box.gamma);
+    writeScalarAttribute<Real>(group, "Lx", p.box.Lx);
+    writeScalarAttribute<Real>(group, "Ly", p.box.Ly);
+    writeScalarAttribute<std::uint64_t>(group, "seed", p.seed);
+    writeStringAttribute(group, "precision", toString(precisionOf<Real>()));
 }
 
 // ---- reading ---------------------------------------------------------------------------------

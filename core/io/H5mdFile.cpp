@@ -76,14 +76,7 @@ std::string fileImage(const std::string& label, const Packing<Real>& p) {
     }
     {
         const Group par = createGroup(f, kParameters);
-        writeScalarAttribute<Real>(par, "alpha", p.alpha);
-        writeScalarAttribute<Real>(par, "eta", p.eta);
-        writeScalarAttribute<Real>(par, "mean_diameter", p.meanDiameter);
-        writeScalarAttribute<Real>(par, "gamma", p.box.gamma);
-        writeScalarAttribute<Real>(par, "Lx", p.box.Lx);
-        writeScalarAttribute<Real>(par, "Ly", p.box.Ly);
-        writeScalarAttribute<std::uint64_t>(par, "seed", p.seed);
-        writeStringAttribute(par, "precision", toString(precisionOf<Real>()));
+        h5md::writePackingParameters(par, p);
     }
     return h5md::takeImage(f);
 }

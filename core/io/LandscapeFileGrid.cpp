@@ -53,15 +53,7 @@ void writeParameters(hid_t file, const Landscape<Real>& ls) {
     writeScalarAttribute<double>(par, "tolerance", s.tolerance);
     writeScalarAttribute<double>(par, "refine", s.refine);
     writeScalarAttribute<double>(par, "approach_step", s.approachStep);
-    const Packing<Real>& p = ls.source;
-    writeScalarAttribute<Real>(par, "alpha", p.alpha);
-    writeScalarAttribute<Real>(par, "eta", p.eta);
-    writeScalarAttribute<Real>(par, "mean_diameter", p.meanDiameter);
-    writeScalarAttribute<Real>(par, "gamma", p.box.gamma);
-    writeScalarAttribute<Real>(par, "Lx", p.box.Lx);
-    writeScalarAttribute<Real>(par, "Ly", p.box.Ly);
-    writeScalarAttribute<std::uint64_t>(par, "seed", p.seed);
-    writeStringAttribute(par, "precision", toString(precisionOf<Real>()));
+    h5md::writePackingParameters(par, ls.source);
 }
 
 template <class Real>
